@@ -1,0 +1,22 @@
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "core/common/diagnostic.hpp"
+#include "core/map/semantic_map.hpp"
+
+namespace floorcue::cli {
+
+// A map named on the command line: a native NAME.floorcue.json, or a MAPhisto/hsmcl folder
+// (or its floor.config), which is imported on the fly.
+struct LoadedMap {
+  SemanticMap map;
+  Diagnostics import_warnings;  // empty for native maps
+  bool imported = false;
+};
+
+[[nodiscard]] LoadedMap load_map_input(const std::string& path, bool load_images = true);
+void print_import_warnings(const LoadedMap& loaded, std::ostream& out);
+
+}  // namespace floorcue::cli

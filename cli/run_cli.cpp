@@ -1,0 +1,37 @@
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "core/common/error.hpp"
+
+namespace floorcue::cli {
+
+int run_cli(int argc, const char* const* argv) {
+  CLI::App app{
+      "floorcue: abstract semantic maps over floor plans, for robots that localize with LiDAR\n"
+      "and object detections (Zimmerman et al., \"Long-Term Localization using Semantic Cues\n"
+      "in Floor Plan Maps\").\n\nExit codes: 0 success, 1 findings or failed checks, 2 usage or I/O errors.",
+      "floorcue"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "floorcue 0.1.0");
+  Runner run;
+  // One line per subcommand (cli/<name>_cmd.cpp).
+  for (const Register add : {register_info, register_fmt}) add(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitUsage;
+  }
+  if (!run) return kExitUsage;
+  try {
+    return run();
+  } catch (const Error& e) {
+    std::cerr << "floorcue: error: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "floorcue: internal error: " << e.what() << "\n";
+    return kExitUsage;
+  }
+}
+
+}  // namespace floorcue::cli

@@ -1,0 +1,16 @@
+# Finds only OpenCV's core, imgproc and imgcodecs modules (Debian's libopencv-*-dev split
+# packages ship no CMake config; the full libopencv-dev would drag in highgui and Qt5).
+# Defines the imported target OpenCV::minimal.
+find_path(OpenCVMinimal_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4)
+find_library(OpenCVMinimal_CORE opencv_core)
+find_library(OpenCVMinimal_IMGPROC opencv_imgproc)
+find_library(OpenCVMinimal_IMGCODECS opencv_imgcodecs)
+include(FindPackageHandleStandardArgs)
+find_package_handle_standard_args(OpenCVMinimal REQUIRED_VARS OpenCVMinimal_INCLUDE_DIR
+                                  OpenCVMinimal_CORE OpenCVMinimal_IMGPROC OpenCVMinimal_IMGCODECS)
+if(OpenCVMinimal_FOUND AND NOT TARGET OpenCV::minimal)
+  add_library(OpenCV::minimal INTERFACE IMPORTED)
+  set_target_properties(OpenCV::minimal PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${OpenCVMinimal_INCLUDE_DIR}"
+    INTERFACE_LINK_LIBRARIES "${OpenCVMinimal_IMGCODECS};${OpenCVMinimal_IMGPROC};${OpenCVMinimal_CORE}")
+endif()

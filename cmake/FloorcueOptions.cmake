@@ -1,0 +1,27 @@
+# Project-wide build options: warnings, sanitizers, ccache.
+
+option(FLOORCUE_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (on in CI)" OFF)
+option(FLOORCUE_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_program(FLOORCUE_CCACHE ccache)
+if(FLOORCUE_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${FLOORCUE_CCACHE}")
+endif()
+
+if(FLOORCUE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The one place that decides the warnings of every floorcue target.
+function(floorcue_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                                           -Wold-style-cast -Wcast-align -Woverloaded-virtual
+                                           -Wdouble-promotion -Wformat=2
+                                           -Wimplicit-fallthrough
+                                           # {file} for a SourceLocation is idiomatic C++20.
+                                           -Wno-missing-field-initializers)
+  if(FLOORCUE_WARNINGS_AS_ERRORS)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()

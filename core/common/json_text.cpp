@@ -1,0 +1,310 @@
+#include "core/common/json_text.hpp"
+
+#include <cmath>
+#include <set>
+#include <vector>
+
+#include "core/common/error.hpp"
+
+namespace floorcue {
+
+namespace {
+
+// Line and column (1-based) of byte offset `pos` in `text`.
+std::pair<int, int> line_column(std::string_view text, size_t pos) {
+  int line = 1;
+  int col = 1;
+  for (size_t i = 0; i < pos && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  return {line, col};
+}
+
+// Rejects duplicate keys while parsing (nlohmann's callback sees every key).
+class DuplicateKeyChecker {
+ public:
+  bool operator()(int depth, nlohmann::ordered_json::parse_event_t event,
+                  nlohmann::ordered_json& parsed) {
+    using Event = nlohmann::ordered_json::parse_event_t;
+    const auto d = static_cast<size_t>(depth);
+    if (event == Event::object_start) {
+      if (keys_.size() <= d + 1) keys_.resize(d + 2);
+      keys_[d + 1].clear();
+    } else if (event == Event::key) {
+      if (keys_.size() <= d) keys_.resize(d + 1);
+      const std::string& key = parsed.get_ref<const std::string&>();
+      if (!keys_[d].insert(key).second) duplicate_ = key;
+    }
+    return true;
+  }
+  std::string duplicate_;
+
+ private:
+  std::vector<std::set<std::string>> keys_;
+};
+
+bool is_scalar(const nlohmann::ordered_json& j) { return !j.is_structured(); }
+
+bool is_flat_array(const nlohmann::ordered_json& j) {
+  if (!j.is_array()) return false;
+  for (const auto& e : j) {
+    if (!is_scalar(e)) return false;
+  }
+  return true;
+}
+
+bool is_array_of_flat_arrays(const nlohmann::ordered_json& j) {
+  if (!j.is_array() || j.empty()) return false;
+  for (const auto& e : j) {
+    if (!is_flat_array(e) || e.empty()) return false;
+  }
+  return true;
+}
+
+std::string inline_array(const nlohmann::ordered_json& j) {
+  std::string out = "[";
+  for (size_t i = 0; i < j.size(); ++i) {
+    if (i > 0) out += ", ";
+    out += j[i].dump();
+  }
+  return out + "]";
+}
+
+void dump_value(const nlohmann::ordered_json& j, int indent, std::string& out) {
+  const std::string pad(static_cast<size_t>(indent) * 2, ' ');
+  const std::string inner(static_cast<size_t>(indent + 1) * 2, ' ');
+  if (j.is_object()) {
+    if (j.empty()) {
+      out += "{}";
+      return;
+    }
+    out += "{\n";
+    size_t i = 0;
+    for (auto it = j.begin(); it != j.end(); ++it, ++i) {
+      out += inner + nlohmann::ordered_json(it.key()).dump() + ": ";
+      dump_value(it.value(), indent + 1, out);
+      out += (i + 1 < j.size()) ? ",\n" : "\n";
+    }
+    out += pad + "}";
+  } else if (is_flat_array(j)) {
+    out += inline_array(j);
+  } else if (j.is_array()) {
+    out += "[\n";
+    const bool rows = is_array_of_flat_arrays(j);
+    for (size_t i = 0; i < j.size(); ++i) {
+      out += inner;
+      if (rows) {
+        out += inline_array(j[i]);
+      } else {
+        dump_value(j[i], indent + 1, out);
+      }
+      out += (i + 1 < j.size()) ? ",\n" : "\n";
+    }
+    out += pad + "]";
+  } else {
+    out += j.dump();
+  }
+}
+
+// A structural scanner: just enough JSON to know which pointer starts on which line.
+class LineScanner {
+ public:
+  LineScanner(std::string_view text, std::map<std::string, int>& lines)
+      : text_(text), lines_(lines) {}
+
+  void run() {
+    skip_ws();
+    value("");
+  }
+
+ private:
+  void skip_ws() {
+    while (pos_ < text_.size()) {
+      const char c = text_[pos_];
+      if (c == '\n') {
+        ++line_;
+      } else if (c != ' ' && c != '\t' && c != '\r') {
+        break;
+      }
+      ++pos_;
+    }
+  }
+  bool at_end() const { return pos_ >= text_.size(); }
+
+  // Scans a string starting at '"'; returns its raw (unescaped enough) content.
+  std::string string_token() {
+    std::string s;
+    ++pos_;
+    while (!at_end() && text_[pos_] != '"') {
+      if (text_[pos_] == '\\' && pos_ + 1 < text_.size()) {
+        ++pos_;
+        s += text_[pos_] == 'n' ? '\n' : text_[pos_];
+      } else {
+        if (text_[pos_] == '\n') ++line_;
+        s += text_[pos_];
+      }
+      ++pos_;
+    }
+    if (!at_end()) ++pos_;
+    return s;
+  }
+
+  bool value(const std::string& pointer) {
+    if (at_end() || ++depth_ > 512) return false;
+    lines_.emplace(pointer, line_);
+    const char c = text_[pos_];
+    bool ok = true;
+    if (c == '{') {
+      ok = object(pointer);
+    } else if (c == '[') {
+      ok = array(pointer);
+    } else if (c == '"') {
+      string_token();
+    } else {
+      while (!at_end() && std::string_view(",]} \t\r\n").find(text_[pos_]) == std::string_view::npos) {
+        ++pos_;
+      }
+    }
+    --depth_;
+    return ok;
+  }
+
+  bool object(const std::string& pointer) {
+    ++pos_;
+    skip_ws();
+    if (!at_end() && text_[pos_] == '}') {
+      ++pos_;
+      return true;
+    }
+    while (!at_end()) {
+      skip_ws();
+      if (at_end() || text_[pos_] != '"') return false;
+      const std::string key = string_token();
+      skip_ws();
+      if (at_end() || text_[pos_] != ':') return false;
+      ++pos_;
+      skip_ws();
+      if (!value(json_pointer_append(pointer, key))) return false;
+      skip_ws();
+      if (at_end()) return false;
+      if (text_[pos_] == ',') {
+        ++pos_;
+        continue;
+      }
+      if (text_[pos_] == '}') {
+        ++pos_;
+        return true;
+      }
+      return false;
+    }
+    return false;
+  }
+
+  bool array(const std::string& pointer) {
+    ++pos_;
+    skip_ws();
+    if (!at_end() && text_[pos_] == ']') {
+      ++pos_;
+      return true;
+    }
+    for (size_t index = 0; !at_end(); ++index) {
+      skip_ws();
+      if (!value(json_pointer_append(pointer, index))) return false;
+      skip_ws();
+      if (at_end()) return false;
+      if (text_[pos_] == ',') {
+        ++pos_;
+        continue;
+      }
+      if (text_[pos_] == ']') {
+        ++pos_;
+        return true;
+      }
+      return false;
+    }
+    return false;
+  }
+
+  std::string_view text_;
+  std::map<std::string, int>& lines_;
+  size_t pos_ = 0;
+  int line_ = 1;
+  int depth_ = 0;
+};
+
+}  // namespace
+
+nlohmann::ordered_json parse_json(std::string_view text, const std::string& file) {
+  DuplicateKeyChecker checker;
+  nlohmann::ordered_json doc;
+  try {
+    doc = nlohmann::ordered_json::parse(
+        text.begin(), text.end(),
+        [&checker](int depth, nlohmann::ordered_json::parse_event_t event,
+                   nlohmann::ordered_json& parsed) { return checker(depth, event, parsed); });
+  } catch (const nlohmann::json::parse_error& e) {
+    const auto [line, col] = line_column(text, e.byte > 0 ? e.byte - 1 : 0);
+    std::string what = e.what();
+    // nlohmann's message starts with "[json.exception.parse_error.101] parse error at line..."
+    const auto colon = what.find(": ");
+    if (colon != std::string::npos) what = what.substr(colon + 2);
+    throw Error("invalid JSON: " + what, {file, line, col, ""});
+  }
+  if (!checker.duplicate_.empty()) {
+    throw Error("duplicate key \"" + checker.duplicate_ + "\"", {file});
+  }
+  return doc;
+}
+
+JsonLineIndex::JsonLineIndex(std::string_view text) {
+  LineScanner scanner(text, lines_);
+  scanner.run();
+}
+
+int JsonLineIndex::line_of(const std::string& pointer) const {
+  std::string p = pointer;
+  while (true) {
+    const auto it = lines_.find(p);
+    if (it != lines_.end()) return it->second;
+    if (p.empty()) return 0;
+    p = p.substr(0, p.rfind('/'));
+  }
+}
+
+std::string dump_canonical(const nlohmann::ordered_json& doc) {
+  std::string out;
+  dump_value(doc, 0, out);
+  out += "\n";
+  return out;
+}
+
+double round_to(double value, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  const double r = std::round(value * scale) / scale;
+  return r == 0.0 ? 0.0 : r;  // no "-0"
+}
+
+std::string json_pointer_append(const std::string& pointer, std::string_view token) {
+  std::string out = pointer + "/";
+  for (const char c : token) {
+    if (c == '~') {
+      out += "~0";
+    } else if (c == '/') {
+      out += "~1";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::string json_pointer_append(const std::string& pointer, size_t index) {
+  return pointer + "/" + std::to_string(index);
+}
+
+}  // namespace floorcue

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <map>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+namespace floorcue {
+
+// Parses JSON text; a syntax error becomes floorcue::Error with file, line and column.
+// Duplicate keys are an error too (nlohmann would silently keep the last one).
+[[nodiscard]] nlohmann::ordered_json parse_json(std::string_view text, const std::string& file);
+
+// Maps every JSON pointer in `text` to the 1-based line where its value starts, so that
+// findings about a parsed document can name the line. Tolerates malformed text (stops there).
+class JsonLineIndex {
+ public:
+  JsonLineIndex() = default;
+  explicit JsonLineIndex(std::string_view text);
+  // Line of `pointer`, or of its nearest ancestor that is present; 0 when unknown.
+  [[nodiscard]] int line_of(const std::string& pointer) const;
+
+ private:
+  std::map<std::string, int> lines_;
+};
+
+// Canonical, diff-friendly JSON text: 2-space indentation, keys in the order of the
+// (ordered) document, arrays of scalars and arrays of such arrays on one line each,
+// numbers in nlohmann's shortest round-trip form, a final newline.
+[[nodiscard]] std::string dump_canonical(const nlohmann::ordered_json& doc);
+
+// Rounds a value to `decimals` decimal places (the canonical form's fixed precision).
+[[nodiscard]] double round_to(double value, int decimals);
+
+// Appends a reference token to a JSON pointer, escaping '~' and '/' (RFC 6901).
+[[nodiscard]] std::string json_pointer_append(const std::string& pointer, std::string_view token);
+[[nodiscard]] std::string json_pointer_append(const std::string& pointer, size_t index);
+
+}  // namespace floorcue

@@ -1,0 +1,38 @@
+# One GoogleTest binary per module folder: tests/core/<module>/ -> test_core_<module>,
+# tests/cli/ -> test_cli. The editor's QtTest binary lives in tests/editor/.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(floorcue_test_support STATIC support/test_support.cpp)
+target_link_libraries(floorcue_test_support PUBLIC floorcue_core GTest::gtest)
+target_compile_definitions(floorcue_test_support PUBLIC
+  FLOORCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FLOORCUE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  FLOORCUE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  FLOORCUE_CLI_BINARY="$<TARGET_FILE:floorcue>")
+floorcue_set_warnings(floorcue_test_support)
+
+function(floorcue_add_test_binary name dir)
+  file(GLOB sources CONFIGURE_DEPENDS "${dir}/*.cpp")
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE floorcue_test_support floorcue_cli_lib GTest::gtest_main GTest::gmock)
+  floorcue_set_warnings(${name})
+  add_dependencies(${name} floorcue)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+file(GLOB core_modules LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/core/*")
+foreach(dir ${core_modules})
+  if(IS_DIRECTORY "${dir}")
+    get_filename_component(module "${dir}" NAME)
+    floorcue_add_test_binary(test_core_${module} "${dir}")
+  endif()
+endforeach()
+floorcue_add_test_binary(test_cli "${CMAKE_CURRENT_SOURCE_DIR}/cli")
+
+if(FLOORCUE_BUILD_EDITOR AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt")
+  add_subdirectory(editor)
+endif()

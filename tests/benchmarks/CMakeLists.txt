@@ -1,0 +1,8 @@
+# Benchmark programs: each prints its figures; they are run by hand (README), not by ctest.
+file(GLOB FLOORCUE_BENCHMARKS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+foreach(src ${FLOORCUE_BENCHMARKS})
+  get_filename_component(name "${src}" NAME_WE)
+  add_executable(${name} "${src}")
+  target_link_libraries(${name} PRIVATE floorcue_core)
+  floorcue_set_warnings(${name})
+endforeach()

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace floorcue::test {
+
+// Paths set at build time (STYLE.md rule 11), never the working directory.
+[[nodiscard]] std::filesystem::path source_dir();
+[[nodiscard]] std::filesystem::path test_data_dir();  // tests/data
+// ../shared/data beside the checkout; may be absent (a user's fresh clone).
+[[nodiscard]] std::filesystem::path shared_data_dir();
+[[nodiscard]] bool has_shared_data(const std::string& sub);
+[[nodiscard]] std::filesystem::path cli_binary();
+
+// A fresh empty folder under the system temp dir, removed when the object dies.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+  [[nodiscard]] std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+// Runs the floorcue binary with `args` (a shell-quoted string).
+[[nodiscard]] CommandResult run_floorcue(const std::string& args);
+
+void write_text(const std::filesystem::path& path, const std::string& text);
+[[nodiscard]] std::string read_text(const std::filesystem::path& path);
+
+}  // namespace floorcue::test
+
+// Skips the current test when ../shared/data/<sub> is absent.
+#define FLOORCUE_REQUIRE_SHARED_DATA(sub)                                                   \
+  do {                                                                                      \
+    if (!::floorcue::test::has_shared_data(sub)) GTEST_SKIP() << "../shared/data/" << sub   \
+                                                             << " not present; skipping";   \
+  } while (0)
