@@ -1,7 +1,7 @@
 # floorcue: the command line. main.cpp dispatches; one file per subcommand.
 file(GLOB FLOORCUE_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 list(REMOVE_ITEM FLOORCUE_CLI_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/main.cpp")
-add_library(floorcue_cli_lib STATIC ${FLOORCUE_CLI_SOURCES})
+add_library(floorcue_cli_lib OBJECT ${FLOORCUE_CLI_SOURCES})
 target_link_libraries(floorcue_cli_lib PUBLIC floorcue_core CLI11::CLI11)
 floorcue_set_warnings(floorcue_cli_lib)
 

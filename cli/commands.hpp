@@ -16,14 +16,15 @@ inline constexpr int kExitUsage = 2;     // usage or I/O errors
 using Runner = std::function<int()>;
 using Register = void (*)(CLI::App& app, Runner& run);
 
-// One per file cli/<name>_cmd.cpp.
-void register_info(CLI::App& app, Runner& run);
-void register_new(CLI::App& app, Runner& run);
-void register_fmt(CLI::App& app, Runner& run);
-void register_render(CLI::App& app, Runner& run);
-void register_import(CLI::App& app, Runner& run);
-void register_export(CLI::App& app, Runner& run);
-void register_rooms(CLI::App& app, Runner& run);
+// Each cli/<name>_cmd.cpp registers itself at static-initialisation time:
+//   FLOORCUE_COMMAND(20, register_info);
+// `order` sorts the subcommands in --help. floorcue_cli_lib is an OBJECT library, so no
+// registration is dropped by the linker.
+struct CommandRegistration {
+  CommandRegistration(int order, Register add);
+};
+#define FLOORCUE_COMMAND(order, fn) \
+  static const ::floorcue::cli::CommandRegistration floorcue_command_registration_##fn{order, fn}
 
 // Runs the CLI on argv; returns the process exit code (tests call this directly).
 int run_cli(int argc, const char* const* argv);

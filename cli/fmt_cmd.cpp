@@ -42,6 +42,7 @@ int run_fmt(const FmtOptions& o) {
 
 }  // namespace
 
+namespace {
 void register_fmt(CLI::App& app, Runner& run) {
   auto o = std::make_shared<FmtOptions>();
   CLI::App* sub = app.add_subcommand(
@@ -50,5 +51,9 @@ void register_fmt(CLI::App& app, Runner& run) {
   sub->add_flag("--check", o->check, "Change nothing; exit 1 if a file is not canonical (for CI)");
   sub->callback([o, &run] { run = [o] { return run_fmt(*o); }; });
 }
+
+}  // namespace
+
+FLOORCUE_COMMAND(40, register_fmt);
 
 }  // namespace floorcue::cli

@@ -98,6 +98,7 @@ int run_info(const InfoOptions& o) {
 
 }  // namespace
 
+namespace {
 void register_info(CLI::App& app, Runner& run) {
   auto o = std::make_shared<InfoOptions>();
   CLI::App* sub = app.add_subcommand(
@@ -106,5 +107,9 @@ void register_info(CLI::App& app, Runner& run) {
   sub->add_flag("--json", o->json, "Print one JSON object instead of text");
   sub->callback([o, &run] { run = [o] { return run_info(*o); }; });
 }
+
+}  // namespace
+
+FLOORCUE_COMMAND(10, register_info);
 
 }  // namespace floorcue::cli

@@ -1,9 +1,21 @@
+#include <algorithm>
 #include <iostream>
+#include <utility>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "core/common/error.hpp"
 
 namespace floorcue::cli {
+
+namespace {
+std::vector<std::pair<int, Register>>& registry() {
+  static std::vector<std::pair<int, Register>> commands;
+  return commands;
+}
+}  // namespace
+
+CommandRegistration::CommandRegistration(int order, Register add) { registry().emplace_back(order, add); }
 
 int run_cli(int argc, const char* const* argv) {
   CLI::App app{
@@ -14,8 +26,10 @@ int run_cli(int argc, const char* const* argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "floorcue 0.1.0");
   Runner run;
-  // One line per subcommand (cli/<name>_cmd.cpp).
-  for (const Register add : {register_info, register_fmt}) add(app, run);
+  auto commands = registry();
+  std::stable_sort(commands.begin(), commands.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [order, add] : commands) add(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
