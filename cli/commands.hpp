@@ -24,7 +24,7 @@ struct CommandRegistration {
   CommandRegistration(int order, Register add);
 };
 #define FLOORCUE_COMMAND(order, fn) \
-  static const ::floorcue::cli::CommandRegistration floorcue_command_registration_##fn{order, fn}
+  static const ::floorcue::cli::CommandRegistration floorcue_command_registration_##fn { order, fn }
 
 // Runs the CLI on argv; returns the process exit code (tests call this directly).
 int run_cli(int argc, const char* const* argv);

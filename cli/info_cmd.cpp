@@ -70,18 +70,20 @@ void print_text(const nlohmann::ordered_json& j, std::ostream& out) {
          << l["height_m"].get<double>() << " m";
     out << "  level " << l["id"].get<std::string>() << ": " << l["image"].get<std::string>() << ", "
         << l["width_px"] << " x " << l["height_px"] << " px = " << size.str() << " at "
-        << l["resolution_m_per_px"].get<double>() << " m/px, origin (" << l["origin"][0].get<double>()
-        << ", " << l["origin"][1].get<double>() << ", " << l["origin"][2].get<double>() << "), "
-        << l["rooms"] << " rooms, " << l["objects"] << " objects\n";
+        << l["resolution_m_per_px"].get<double>() << " m/px, origin (" << l["origin"][0].get<double>() << ", "
+        << l["origin"][1].get<double>() << ", " << l["origin"][2].get<double>() << "), " << l["rooms"]
+        << " rooms, " << l["objects"] << " objects\n";
   }
   out << "rooms:      " << j["rooms"] << "\n";
   out << "objects:    " << j["objects"] << "\n";
   out << "classes:    " << j["classes"] << "\n";
   out << "categories: " << j["categories"] << "\n";
   out << "rooms by category:\n";
-  for (const auto& [k, v] : j["rooms_by_category"].items()) out << "  " << std::left << std::setw(14) << k << v << "\n";
+  for (const auto& [k, v] : j["rooms_by_category"].items())
+    out << "  " << std::left << std::setw(14) << k << v << "\n";
   out << "objects by class:\n";
-  for (const auto& [k, v] : j["objects_by_class"].items()) out << "  " << std::left << std::setw(14) << k << v << "\n";
+  for (const auto& [k, v] : j["objects_by_class"].items())
+    out << "  " << std::left << std::setw(14) << k << v << "\n";
 }
 
 int run_info(const InfoOptions& o) {
@@ -103,7 +105,8 @@ void register_info(CLI::App& app, Runner& run) {
   auto o = std::make_shared<InfoOptions>();
   CLI::App* sub = app.add_subcommand(
       "info", "Summarize a map: levels (size, resolution, origin), rooms by category, objects by class");
-  sub->add_option("map", o->map, "A map (NAME.floorcue.json) or a MAPhisto folder / floor.config")->required();
+  sub->add_option("map", o->map, "A map (NAME.floorcue.json) or a MAPhisto folder / floor.config")
+      ->required();
   sub->add_flag("--json", o->json, "Print one JSON object instead of text");
   sub->callback([o, &run] { run = [o] { return run_info(*o); }; });
 }

@@ -18,8 +18,8 @@ struct Diagnostic {
   std::string rule;  // stable id, e.g. "FC101" or "IMPORT"
   Severity severity = Severity::kWarning;
   std::string message;
-  SourceLocation where;  // file, line, JSON pointer
-  std::optional<int> level;      // index of the level
+  SourceLocation where;      // file, line, JSON pointer
+  std::optional<int> level;  // index of the level
   std::optional<int> room_id;
   std::optional<int> object_id;
   std::optional<double> x_m;  // world position the finding is about

@@ -20,8 +20,6 @@ std::string compose(const std::string& message, const SourceLocation& where) {
 }  // namespace
 
 Error::Error(std::string message, SourceLocation where)
-    : std::runtime_error(compose(message, where)),
-      message_(std::move(message)),
-      where_(std::move(where)) {}
+    : std::runtime_error(compose(message, where)), message_(std::move(message)), where_(std::move(where)) {}
 
 }  // namespace floorcue

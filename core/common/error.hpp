@@ -8,8 +8,8 @@ namespace floorcue {
 // Where in a user's file something is: any part may be unknown (empty / 0).
 struct SourceLocation {
   std::string file;
-  int line = 0;    // 1-based; 0 = unknown
-  int column = 0;  // 1-based; 0 = unknown
+  int line = 0;         // 1-based; 0 = unknown
+  int column = 0;       // 1-based; 0 = unknown
   std::string pointer;  // RFC 6901 JSON pointer into the file, "" = unknown or whole file
 
   // "file:line:column: pointer" with the unknown parts left out; "" when all unknown.

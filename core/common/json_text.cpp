@@ -28,8 +28,7 @@ std::pair<int, int> line_column(std::string_view text, size_t pos) {
 // Rejects duplicate keys while parsing (nlohmann's callback sees every key).
 class DuplicateKeyChecker {
  public:
-  bool operator()(int depth, nlohmann::ordered_json::parse_event_t event,
-                  nlohmann::ordered_json& parsed) {
+  bool operator()(int depth, nlohmann::ordered_json::parse_event_t event, nlohmann::ordered_json& parsed) {
     using Event = nlohmann::ordered_json::parse_event_t;
     const auto d = static_cast<size_t>(depth);
     if (event == Event::object_start) {
@@ -114,8 +113,7 @@ void dump_value(const nlohmann::ordered_json& j, int indent, std::string& out) {
 // A structural scanner: just enough JSON to know which pointer starts on which line.
 class LineScanner {
  public:
-  LineScanner(std::string_view text, std::map<std::string, int>& lines)
-      : text_(text), lines_(lines) {}
+  LineScanner(std::string_view text, std::map<std::string, int>& lines) : text_(text), lines_(lines) {}
 
   void run() {
     skip_ws();
@@ -245,8 +243,9 @@ nlohmann::ordered_json parse_json(std::string_view text, const std::string& file
   try {
     doc = nlohmann::ordered_json::parse(
         text.begin(), text.end(),
-        [&checker](int depth, nlohmann::ordered_json::parse_event_t event,
-                   nlohmann::ordered_json& parsed) { return checker(depth, event, parsed); });
+        [&checker](int depth, nlohmann::ordered_json::parse_event_t event, nlohmann::ordered_json& parsed) {
+          return checker(depth, event, parsed);
+        });
   } catch (const nlohmann::json::parse_error& e) {
     const auto [line, col] = line_column(text, e.byte > 0 ? e.byte - 1 : 0);
     std::string what = e.what();

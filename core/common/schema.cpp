@@ -30,6 +30,18 @@ std::string context_to_pointer(const std::vector<std::string>& context) {
   return pointer;
 }
 
+// " (got string \"x\")": what was found, so the message says expected vs. got.
+std::string describe_value(const nlohmann::json& doc, const std::string& pointer) {
+  try {
+    const nlohmann::json& v = doc.at(nlohmann::json::json_pointer(pointer));
+    std::string shown = v.dump();
+    if (shown.size() > 40) shown = shown.substr(0, 37) + "...";
+    return std::string(" (got ") + v.type_name() + " " + shown + ")";
+  } catch (const nlohmann::json::exception&) {
+    return "";
+  }
+}
+
 const valijson::Schema& compiled_schema(std::string_view name) {
   static std::mutex mutex;
   static std::map<std::string, std::unique_ptr<valijson::Schema>, std::less<>> cache;
@@ -60,7 +72,8 @@ std::vector<SchemaViolation> schema_violations(const nlohmann::ordered_json& doc
   if (validator.validate(schema, target, &results)) return out;
   valijson::ValidationResults::Error error;
   while (results.popError(error)) {
-    out.push_back({context_to_pointer(error.context), error.description});
+    const std::string pointer = context_to_pointer(error.context);
+    out.push_back({pointer, error.description + describe_value(plain, pointer)});
   }
   // valijson reports the enclosing failures ("Failed to validate item #0 ...") too; the
   // deepest pointer is the most useful one to show first.

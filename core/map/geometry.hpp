@@ -6,7 +6,7 @@
 
 namespace floorcue {
 
-using Point2 = Eigen::Vector2d;  // map-frame metres
+using Point2 = Eigen::Vector2d;       // map-frame metres
 using Polygon = std::vector<Point2>;  // simple polygon, implicit closing edge, any orientation
 
 // Axis-aligned rectangle in map-frame metres. Valid when min < max on both axes.

@@ -80,7 +80,8 @@ MapServerParams load_map_server_yaml(const std::filesystem::path& yaml_path) {
       p.negate = yaml_get<int>(root, "negate", file, "0, 1, true or false") != 0;
     }
   }
-  if (root["occupied_thresh"]) p.occupied_thresh = yaml_get<double>(root, "occupied_thresh", file, "a number in [0, 1]");
+  if (root["occupied_thresh"])
+    p.occupied_thresh = yaml_get<double>(root, "occupied_thresh", file, "a number in [0, 1]");
   if (root["free_thresh"]) p.free_thresh = yaml_get<double>(root, "free_thresh", file, "a number in [0, 1]");
   if (root["mode"]) {
     try {

@@ -53,14 +53,15 @@ Json level_json(const Level& level) {
   j["rooms"] = rooms_json;
   std::vector<const Object*> objects;
   for (const Object& o : level.objects) objects.push_back(&o);
-  std::stable_sort(objects.begin(), objects.end(), [](const Object* a, const Object* b) { return a->id < b->id; });
+  std::stable_sort(objects.begin(), objects.end(),
+                   [](const Object* a, const Object* b) { return a->id < b->id; });
   Json objects_json = Json::array();
   for (const Object* o : objects) {
     Json oj = Json::object();
     oj["id"] = o->id;
     oj["class"] = o->class_name;
-    oj["rect"] = Json::array({canon(o->rect.x_min_m), canon(o->rect.y_min_m), canon(o->rect.x_max_m),
-                              canon(o->rect.y_max_m)});
+    oj["rect"] = Json::array(
+        {canon(o->rect.x_min_m), canon(o->rect.y_min_m), canon(o->rect.x_max_m), canon(o->rect.y_max_m)});
     objects_json.push_back(oj);
   }
   j["objects"] = objects_json;
@@ -112,7 +113,8 @@ SemanticMap map_from(const Json& doc) {
     ObjectClass oc;
     oc.name = c.at("name").get<std::string>();
     oc.color = rgb_from_hex(c.at("color").get<std::string>());
-    if (c.contains("confidence_threshold")) oc.confidence_threshold = c.at("confidence_threshold").get<double>();
+    if (c.contains("confidence_threshold"))
+      oc.confidence_threshold = c.at("confidence_threshold").get<double>();
     oc.dynamic = c.value("dynamic", false);
     map.classes.push_back(oc);
   }
@@ -229,7 +231,8 @@ SemanticMap load_semantic_map(const std::filesystem::path& path, const LoadOptio
 
 void load_floor_plans(SemanticMap& map) {
   for (Level& level : map.levels) {
-    level.floor_plan.grid = load_occupancy_grid(map.base_dir() / level.floor_plan.image, level.floor_plan.params);
+    level.floor_plan.grid =
+        load_occupancy_grid(map.base_dir() / level.floor_plan.image, level.floor_plan.params);
   }
 }
 

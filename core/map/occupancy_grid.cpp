@@ -4,8 +4,8 @@
 
 namespace floorcue {
 
-OccupancyGrid::OccupancyGrid(int width_px, int height_px, double resolution_m_per_px,
-                             Point2 origin_m, int8_t fill)
+OccupancyGrid::OccupancyGrid(int width_px, int height_px, double resolution_m_per_px, Point2 origin_m,
+                             int8_t fill)
     : width_(width_px),
       height_(height_px),
       resolution_(resolution_m_per_px),

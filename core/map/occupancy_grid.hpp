@@ -22,8 +22,7 @@ enum class CellState : uint8_t { kFree = 0, kOccupied = 1, kUnknown = 2 };
 class OccupancyGrid {
  public:
   OccupancyGrid() = default;
-  OccupancyGrid(int width_px, int height_px, double resolution_m_per_px, Point2 origin_m,
-                int8_t fill = -1);
+  OccupancyGrid(int width_px, int height_px, double resolution_m_per_px, Point2 origin_m, int8_t fill = -1);
 
   [[nodiscard]] int width_px() const { return width_; }
   [[nodiscard]] int height_px() const { return height_; }

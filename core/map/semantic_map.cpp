@@ -6,18 +6,22 @@
 namespace floorcue {
 
 const Room* Level::find_room(int room_id) const {
-  const auto it = std::find_if(rooms.begin(), rooms.end(), [room_id](const Room& r) { return r.id == room_id; });
+  const auto it =
+      std::find_if(rooms.begin(), rooms.end(), [room_id](const Room& r) { return r.id == room_id; });
   return it == rooms.end() ? nullptr : &*it;
 }
 Room* Level::find_room(int room_id) {
-  return const_cast<Room*>(std::as_const(*this).find_room(room_id));  // NOLINT(cppcoreguidelines-pro-type-const-cast)
+  return const_cast<Room*>(
+      std::as_const(*this).find_room(room_id));  // NOLINT(cppcoreguidelines-pro-type-const-cast)
 }
 const Object* Level::find_object(int object_id) const {
-  const auto it = std::find_if(objects.begin(), objects.end(), [object_id](const Object& o) { return o.id == object_id; });
+  const auto it = std::find_if(objects.begin(), objects.end(),
+                               [object_id](const Object& o) { return o.id == object_id; });
   return it == objects.end() ? nullptr : &*it;
 }
 Object* Level::find_object(int object_id) {
-  return const_cast<Object*>(std::as_const(*this).find_object(object_id));  // NOLINT(cppcoreguidelines-pro-type-const-cast)
+  return const_cast<Object*>(
+      std::as_const(*this).find_object(object_id));  // NOLINT(cppcoreguidelines-pro-type-const-cast)
 }
 
 std::vector<int> Level::rooms_at(const Point2& p) const {
@@ -64,7 +68,8 @@ int SemanticMap::next_object_id() const {
 
 void SemanticMap::sort_elements() {
   for (Level& l : levels) {
-    std::stable_sort(l.rooms.begin(), l.rooms.end(), [](const Room& a, const Room& b) { return a.id < b.id; });
+    std::stable_sort(l.rooms.begin(), l.rooms.end(),
+                     [](const Room& a, const Room& b) { return a.id < b.id; });
     std::stable_sort(l.objects.begin(), l.objects.end(),
                      [](const Object& a, const Object& b) { return a.id < b.id; });
   }
@@ -80,13 +85,13 @@ struct PaperClass {
 
 // Colours: a qualitative palette that stays readable over a white floor plan.
 constexpr PaperClass kPaperClasses[] = {
-    {"sink", 0.97, {31, 119, 180}},      {"door", 0.96, {214, 39, 40}},
-    {"oven", 0.90, {255, 127, 14}},      {"whiteboard", 0.91, {44, 160, 44}},
-    {"table", 0.95, {148, 103, 189}},    {"cardboard", 0.46, {140, 86, 75}},
-    {"plant", 0.88, {23, 190, 207}},     {"drawers", 0.86, {188, 189, 34}},
-    {"sofa", 0.99, {227, 119, 194}},     {"storage", 0.96, {127, 127, 127}},
-    {"chair", 0.58, {255, 187, 120}},    {"extinguisher", 0.84, {255, 0, 127}},
-    {"person", 0.11, {152, 223, 138}},   {"desk", 1.00, {0, 90, 160}},
+    {"sink", 0.97, {31, 119, 180}},    {"door", 0.96, {214, 39, 40}},
+    {"oven", 0.90, {255, 127, 14}},    {"whiteboard", 0.91, {44, 160, 44}},
+    {"table", 0.95, {148, 103, 189}},  {"cardboard", 0.46, {140, 86, 75}},
+    {"plant", 0.88, {23, 190, 207}},   {"drawers", 0.86, {188, 189, 34}},
+    {"sofa", 0.99, {227, 119, 194}},   {"storage", 0.96, {127, 127, 127}},
+    {"chair", 0.58, {255, 187, 120}},  {"extinguisher", 0.84, {255, 0, 127}},
+    {"person", 0.11, {152, 223, 138}}, {"desk", 1.00, {0, 90, 160}},
 };
 constexpr double kStableScore = 0.6;  // Sec. III-E: stable above 0.6
 constexpr double kDefaultThreshold = 0.5;

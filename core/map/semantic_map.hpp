@@ -28,7 +28,7 @@ struct ObjectClass {
   std::string name;
   Rgb color;
   std::optional<double> confidence_threshold;  // tau in [0, 1]; none = lint finding
-  bool dynamic = false;  // dynamic classes mask LiDAR beams and are not semantic cues
+  bool dynamic = false;                        // dynamic classes mask LiDAR beams and are not semantic cues
   friend bool operator==(const ObjectClass&, const ObjectClass&) = default;
 };
 
@@ -52,7 +52,7 @@ struct Object {
 
 // The floor plan of one level: an image with map_server parameters, loaded into a grid.
 struct FloorPlan {
-  std::string image;  // path relative to the map file's folder (or absolute)
+  std::string image;       // path relative to the map file's folder (or absolute)
   MapServerParams params;  // params.image is unused here; `image` is the reference
   OccupancyGrid grid;      // loaded from `image`; not serialized
 };

@@ -14,7 +14,9 @@ namespace floorcue::test {
 std::filesystem::path source_dir() { return FLOORCUE_SOURCE_DIR; }
 std::filesystem::path test_data_dir() { return FLOORCUE_TEST_DATA_DIR; }
 std::filesystem::path shared_data_dir() { return FLOORCUE_SHARED_DATA_DIR; }
-bool has_shared_data(const std::string& sub) { return std::filesystem::is_directory(shared_data_dir() / sub); }
+bool has_shared_data(const std::string& sub) {
+  return std::filesystem::is_directory(shared_data_dir() / sub);
+}
 std::filesystem::path cli_binary() { return FLOORCUE_CLI_BINARY; }
 
 TempDir::TempDir() {

@@ -41,8 +41,8 @@ void write_text(const std::filesystem::path& path, const std::string& text);
 }  // namespace floorcue::test
 
 // Skips the current test when ../shared/data/<sub> is absent.
-#define FLOORCUE_REQUIRE_SHARED_DATA(sub)                                                   \
-  do {                                                                                      \
-    if (!::floorcue::test::has_shared_data(sub)) GTEST_SKIP() << "../shared/data/" << sub   \
-                                                             << " not present; skipping";   \
+#define FLOORCUE_REQUIRE_SHARED_DATA(sub)                                   \
+  do {                                                                      \
+    if (!::floorcue::test::has_shared_data(sub))                            \
+      GTEST_SKIP() << "../shared/data/" << sub << " not present; skipping"; \
   } while (0)

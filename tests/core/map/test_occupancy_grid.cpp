@@ -43,7 +43,7 @@ TEST(OccupancyGrid, CornersSpanTheGrid) {
   const OccupancyGrid g = small_grid();
   EXPECT_DOUBLE_EQ(g.corner(0, 3).x(), -1.0);  // lower-left = origin
   EXPECT_DOUBLE_EQ(g.corner(0, 3).y(), 2.0);
-  EXPECT_DOUBLE_EQ(g.corner(4, 0).x(), 1.0);   // upper-right
+  EXPECT_DOUBLE_EQ(g.corner(4, 0).x(), 1.0);  // upper-right
   EXPECT_DOUBLE_EQ(g.corner(4, 0).y(), 3.5);
   const Eigen::Vector2d px = g.world_to_pixel({0.25, 2.75});
   EXPECT_DOUBLE_EQ(px.x(), 2.5);
