@@ -1,0 +1,28 @@
+#pragma once
+
+#include "core/lint/lint_context.hpp"
+
+// The rule families, each in its own file. Each function adds its findings to the sink and
+// skips the rules that are off.
+namespace floorcue::lint_rules_detail {
+
+// Where a finding about room `room_index` of the level points, and how messages name it.
+[[nodiscard]] FindingPlace room_place(const LevelContext& level, size_t room_index);
+[[nodiscard]] std::string room_label(const Room& room);
+
+// FC102-FC105, FC401, FC402: references, ids and names, classes (rules_model.cpp).
+void check_model(const SemanticMap& map, const LintConfig& config, FindingSink& sink);
+// FC201-FC205: object rectangles against the floor plan (rules_objects.cpp).
+void check_objects(const SemanticMap& map, LevelContext& level, const LintConfig& config, FindingSink& sink);
+// FC301-FC309: rooms and room membership (rules_rooms.cpp, rules_room_space.cpp).
+void check_room_fields(const SemanticMap& map, LevelContext& level, FindingSink& sink);
+void check_room_space(LevelContext& level, const LintConfig& config, FindingSink& sink);
+void check_object_rooms(const SemanticMap& map, LevelContext& level, const LintConfig& config,
+                        FindingSink& sink);
+// FC501-FC503: the import's warnings (rules_model.cpp).
+void report_import_warnings(const LintInputs& inputs, FindingSink& sink);
+// FC601 (ambiguity_rule.cpp).
+void check_ambiguity(const SemanticMap& map, LevelContext& level, const LintConfig& config,
+                     FindingSink& sink);
+
+}  // namespace floorcue::lint_rules_detail
