@@ -1,0 +1,165 @@
+#include "core/map/room_segmentation.hpp"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/common/error.hpp"
+#include "core/map/map_server.hpp"
+#include "core/map/region_raster.hpp"
+#include "tests/support/test_support.hpp"
+
+namespace floorcue {
+namespace {
+
+constexpr double kRes = 0.05;
+
+// Marks cells [col0, col1] x [row0, row1] (inclusive) free.
+void carve(OccupancyGrid& g, int col0, int row0, int col1, int row1) {
+  for (int r = row0; r <= row1; ++r) {
+    for (int c = col0; c <= col1; ++c) g.set_value(c, r, 0);
+  }
+}
+
+// Two 3 x 2 m rooms side by side (cols 1-60 and 64-123, rows 1-40) behind a 3-cell wall with
+// a door of `door_px` cells (rows from 10) through it.
+OccupancyGrid two_rooms(int door_px) {
+  OccupancyGrid g(125, 42, kRes, {-2.0, 3.0}, 100);
+  carve(g, 1, 1, 60, 40);
+  carve(g, 64, 1, 123, 40);
+  carve(g, 61, 10, 63, 10 + door_px - 1);
+  return g;
+}
+
+// Label of every cell in [col0, col1] x [row0, row1], or -1 when they differ.
+int uniform_label(const cv::Mat& labels, int col0, int row0, int col1, int row1) {
+  const int l = labels.at<int>(row0, col0);
+  for (int r = row0; r <= row1; ++r) {
+    for (int c = col0; c <= col1; ++c) {
+      if (labels.at<int>(r, c) != l) return -1;
+    }
+  }
+  return l;
+}
+
+TEST(SegmentRooms, DoorSeparatesTwoRooms) {
+  const OccupancyGrid g = two_rooms(18);  // 0.9 m door
+  const RoomSegmentation seg = segment_rooms(g, {.door_width_m = 1.0});
+  ASSERT_EQ(seg.rooms.size(), 2u);
+  EXPECT_EQ(uniform_label(seg.labels, 1, 1, 60, 40), 1);
+  EXPECT_EQ(uniform_label(seg.labels, 64, 1, 123, 40), 2);
+  for (int r = 10; r < 28; ++r) {
+    for (int c = 61; c <= 63; ++c)
+      EXPECT_TRUE(seg.labels.at<int>(r, c) == 1 || seg.labels.at<int>(r, c) == 2);
+  }
+  EXPECT_EQ(seg.rooms[0].id, 1);
+  EXPECT_EQ(seg.rooms[1].id, 2);
+  EXPECT_EQ(seg.rooms[0].name, "");
+  EXPECT_EQ(seg.rooms[0].category, "");
+  // Walls stay unlabelled.
+  EXPECT_EQ(seg.labels.at<int>(0, 0), 0);
+  EXPECT_EQ(seg.labels.at<int>(5, 62), 0);
+}
+
+TEST(SegmentRooms, OpeningWiderThanTheDoorWidthJoinsTheRooms) {
+  EXPECT_EQ(segment_rooms(two_rooms(22), {.door_width_m = 1.0}).rooms.size(), 1u);  // 1.1 m
+  EXPECT_EQ(segment_rooms(two_rooms(22), {.door_width_m = 1.1}).rooms.size(), 2u);
+  EXPECT_EQ(segment_rooms(two_rooms(20), {.door_width_m = 1.0}).rooms.size(), 2u);  // exactly 1.0 m
+  EXPECT_EQ(segment_rooms(two_rooms(21), {.door_width_m = 1.0}).rooms.size(), 1u);
+}
+
+cv::Mat paint_rooms(const RoomSegmentation& seg, const OccupancyGrid& g) {
+  std::vector<std::pair<int, Polygon>> polygons;
+  for (const Room& r : seg.rooms) polygons.emplace_back(r.id, r.region);
+  return rasterize_polygons(polygons, g);
+}
+
+TEST(SegmentRooms, RegionsAreTheOutlinesOfTheLabelledCells) {
+  const OccupancyGrid g = two_rooms(18);
+  const RoomSegmentation seg = segment_rooms(g, {.door_width_m = 1.0, .simplify_tolerance_m = 0.0});
+  EXPECT_EQ(cv::countNonZero((paint_rooms(seg, g) != seg.labels) & (seg.labels != 0)), 0);
+  // Room 1 covers its 60 x 40 cells and part of the door.
+  const double area = signed_area(seg.rooms[0].region) / (kRes * kRes);
+  EXPECT_GE(area, 60 * 40);
+  EXPECT_LE(area, 60 * 40 + 3 * 18);
+}
+
+TEST(SegmentRooms, SimplifiedRegionsStayCloseToTheLabelledCells) {
+  const OccupancyGrid g = two_rooms(18);
+  const RoomSegmentation seg = segment_rooms(g, {.door_width_m = 1.0, .simplify_tolerance_m = 0.1});
+  const int labelled = cv::countNonZero(seg.labels);
+  EXPECT_LT(cv::countNonZero((paint_rooms(seg, g) != seg.labels) & (seg.labels != 0)), labelled / 100);
+}
+
+TEST(SegmentRooms, RoomSmallerThanTheMinimumAreaJoinsItsNeighbour) {
+  OccupancyGrid g(100, 60, kRes, {0.0, 0.0}, 100);
+  carve(g, 1, 1, 60, 40);    // a 3 x 2 m room
+  carve(g, 62, 5, 85, 28);   // a 1.2 x 1.2 m closet (1.44 m2) ...
+  carve(g, 61, 10, 61, 19);  // ... behind a 0.5 m door
+  carve(g, 90, 50, 92, 52);  // an enclosed 0.15 x 0.15 m island
+  const RoomSegmentation seg = segment_rooms(g, {.door_width_m = 1.0, .min_room_area_m2 = 2.0});
+  ASSERT_EQ(seg.rooms.size(), 1u);
+  EXPECT_EQ(uniform_label(seg.labels, 1, 1, 60, 40), 1);
+  EXPECT_EQ(uniform_label(seg.labels, 62, 5, 85, 28), 1);
+  EXPECT_EQ(uniform_label(seg.labels, 90, 50, 92, 52), 0);  // no neighbour to join
+  EXPECT_EQ(segment_rooms(g, {.door_width_m = 1.0, .min_room_area_m2 = 1.0}).rooms.size(), 2u);
+  EXPECT_EQ(segment_rooms(g, {.door_width_m = 1.0, .min_room_area_m2 = 0.0}).rooms.size(), 3u);
+}
+
+TEST(SegmentRooms, AreaNarrowerThanADoorEverywhereIsStillARoom) {
+  OccupancyGrid g(100, 20, kRes, {0.0, 0.0}, 100);
+  carve(g, 1, 1, 98, 16);  // a 4.9 x 0.8 m corridor on its own
+  const RoomSegmentation seg = segment_rooms(g, {.door_width_m = 1.0, .min_room_area_m2 = 1.0});
+  ASSERT_EQ(seg.rooms.size(), 1u);
+  EXPECT_EQ(uniform_label(seg.labels, 1, 1, 98, 16), 1);
+}
+
+TEST(SegmentRooms, EmptyGridGivesNoRooms) {
+  EXPECT_TRUE(segment_rooms(OccupancyGrid()).rooms.empty());
+  EXPECT_TRUE(segment_rooms(OccupancyGrid(10, 10, kRes, {0.0, 0.0}, 100)).rooms.empty());
+}
+
+TEST(SegmentRooms, RejectsBadConfig) {
+  const OccupancyGrid g = two_rooms(18);
+  EXPECT_THROW((void)segment_rooms(g, {.door_width_m = 0.0}), Error);
+  EXPECT_THROW((void)segment_rooms(g, {.door_width_m = 1.0, .min_room_area_m2 = -1.0}), Error);
+  EXPECT_THROW(
+      (void)segment_rooms(g, {.door_width_m = 1.0, .min_room_area_m2 = 1.0, .simplify_tolerance_m = -0.1}),
+      Error);
+}
+
+TEST(BestMatchIou, CountsOnlyMaskedCells) {
+  // reference: 1 1 2 2 ; candidate: 5 5 5 6 ; mask excludes the last cell.
+  const cv::Mat ref = (cv::Mat_<int>(1, 4) << 1, 1, 2, 2);
+  const cv::Mat cand = (cv::Mat_<int>(1, 4) << 5, 5, 5, 6);
+  const cv::Mat mask = (cv::Mat_<uchar>(1, 4) << 1, 1, 1, 0);
+  const auto m = best_match_iou(ref, cand, mask);
+  ASSERT_EQ(m.size(), 2u);
+  EXPECT_EQ(m[0].best_label, 5);
+  EXPECT_DOUBLE_EQ(m[0].iou, 2.0 / 3.0);
+  EXPECT_EQ(m[1].best_label, 5);
+  EXPECT_DOUBLE_EQ(m[1].iou, 1.0 / 3.0);
+  EXPECT_EQ(m[1].reference_cells, 1);
+}
+
+// Agreement with the hand-made segmentation of the real JMap (docs/room-segmentation.md has
+// the table and the command). Measured with the defaults: mean IoU 0.990, min 0.976.
+TEST(SegmentRooms, AgreesWithTheHandMadeJMapSegmentation) {
+  FLOORCUE_REQUIRE_SHARED_DATA("hsmcl-jmap");
+  const auto dir = test::shared_data_dir() / "hsmcl-jmap";
+  const MapServerParams params = load_map_server_yaml(dir / "JMap.yaml");
+  const OccupancyGrid grid = load_occupancy_grid(dir / params.image, params);
+  cv::Mat reference;
+  cv::imread((dir / "roomseg.png").string(), cv::IMREAD_GRAYSCALE).convertTo(reference, CV_32S);
+  const RoomSegmentation seg = segment_rooms(grid);
+  const auto matches = best_match_iou(reference, seg.labels, free_cells(grid));
+  ASSERT_EQ(matches.size(), 19u);
+  double mean = 0.0;
+  for (const RegionMatch& m : matches) {
+    EXPECT_GE(m.iou, 0.95) << "hand-made room index " << m.reference_label - 1;
+    mean += m.iou / static_cast<double>(matches.size());
+  }
+  EXPECT_GE(mean, 0.98);
+}
+
+}  // namespace
+}  // namespace floorcue
