@@ -47,4 +47,10 @@ struct LintReport {
 // Reads `path` (floorcue::Error when it cannot be read) and calls lint_native_text.
 [[nodiscard]] LintReport lint_native_file(const std::filesystem::path& path, const LintConfig& config);
 
+// Lints what a command line names: a native map file, or a MAPhisto folder (or its
+// floor.config), which is imported first; the import's warnings become FC501-FC503 findings
+// and an import that fails is an FC500 finding. floorcue::Error only when `path` does not
+// exist or cannot be read.
+[[nodiscard]] LintReport lint_path(const std::filesystem::path& path, const LintConfig& config);
+
 }  // namespace floorcue

@@ -98,6 +98,10 @@ constexpr std::array kRules = {
     LintRule{"FC402", "class-without-threshold", S::kWarning, "A class has no confidence threshold.",
              "Detections below the class's threshold tau are ignored (Sec. III-D); without one the\n"
              "localizer must guess. Set confidence_threshold (the paper's code uses 0.5 to 0.8)."},
+    LintRule{"FC500", "import-failed", S::kError, "A MAPhisto folder cannot be imported.",
+             "The importer could not make sense of the folder (no floor.config, malformed JSON, a\n"
+             "class or category index out of range, a missing image, a roomseg of the wrong size).\n"
+             "Nothing else can be checked; fix what the message names."},
     LintRule{"FC501", "import-map-block-mismatch", S::kWarning,
              "The MAPhisto map block disagrees with its map_server YAML.",
              "floor.config's `map` block and the YAML next to it give different parameters; the\n"

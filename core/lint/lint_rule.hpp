@@ -49,6 +49,7 @@ inline constexpr std::string_view kObjectOutsideRooms = "FC308";
 inline constexpr std::string_view kObjectInSeveralRooms = "FC309";
 inline constexpr std::string_view kDynamicClassObject = "FC401";
 inline constexpr std::string_view kClassNoThreshold = "FC402";
+inline constexpr std::string_view kImportFailed = "FC500";
 inline constexpr std::string_view kImportMapBlockMismatch = "FC501";
 inline constexpr std::string_view kImportUnusedRoomLabel = "FC502";
 inline constexpr std::string_view kImportWarning = "FC503";

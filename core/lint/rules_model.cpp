@@ -123,11 +123,20 @@ void check_model(const SemanticMap& map, const LintConfig& config, FindingSink& 
   check_classes(map, config, sink);
 }
 
+std::string_view import_rule_of(const Diagnostic& w) {
+  if (const LintRule* r = find_lint_rule(w.rule); r != nullptr && r->id.substr(0, 3) == "FC5") return r->id;
+  // The importer (core/map/maphisto_import_map.cpp) tags every warning "IMPORT"; these two
+  // kinds have rules of their own and are told apart by the wording of the message.
+  const std::string& m = w.message;
+  if (m.rfind("map block says ", 0) == 0 || m.rfind("map block has no ", 0) == 0)
+    return rule::kImportMapBlockMismatch;
+  if (m.find(" pixels of roomseg have value ") != std::string::npos) return rule::kImportUnusedRoomLabel;
+  return rule::kImportWarning;
+}
+
 void report_import_warnings(const LintInputs& inputs, FindingSink& sink) {
   for (const Diagnostic& w : inputs.import_warnings) {
-    std::string_view id = rule::kImportWarning;
-    if (w.rule == "map-block-mismatch") id = rule::kImportMapBlockMismatch;
-    if (w.rule == "unused-room-label") id = rule::kImportUnusedRoomLabel;
+    const std::string_view id = import_rule_of(w);
     Diagnostic d = w;
     d.message = "import: " + w.message;
     sink.add_diagnostic(id, std::move(d));
