@@ -94,8 +94,10 @@ void register_lint(CLI::App& app, Runner& run) {
   sub->add_option("--fail-on", o->fail_on, "Lowest severity that makes the exit code 1")
       ->check(CLI::IsMember({"error", "warning", "info"}))
       ->capture_default_str();
+  // One value per --rule, so that `--rule FC302=off MAP` leaves MAP to the positional list.
   sub->add_option("--rule", o->rules,
-                  "Set a rule's level: ID=off|info|warning|error (ID or name; repeatable)");
+                  "Set a rule's level: ID=off|info|warning|error (ID or name; repeatable)")
+      ->allow_extra_args(false);
   sub->add_option("--config", o->config,
                   "lint.json with rule levels and parameters "
                   "(schemas/lint-config.schema.json); --rule wins over it")

@@ -46,7 +46,9 @@ std::vector<RoomContent> room_contents(const SemanticMap& map, LevelContext& lev
   return rooms;
 }
 
-std::string content_text(const std::vector<PlacedObject>& objects) {
+std::string tolerance(double m);
+
+std::string content_text(const std::vector<PlacedObject>& objects, double tolerance_m) {
   if (objects.empty()) return "none of them contains an object";
   std::map<std::string, int> counts;
   for (const PlacedObject& o : objects) ++counts[o.class_name];
@@ -55,7 +57,7 @@ std::string content_text(const std::vector<PlacedObject>& objects) {
   for (const auto& [name, n] : counts) {
     out += (i++ == 0 ? "" : ", ") + std::to_string(n) + " " + name;
   }
-  return out + " in the same layout";
+  return out + " in the same layout (within " + tolerance(tolerance_m) + ")";
 }
 
 // Static classes with a threshold that none of the group's rooms holds, the ones the map
@@ -102,14 +104,15 @@ void check_ambiguity(const SemanticMap& map, LevelContext& level, const LintConf
     }
     const std::string classes = tie_breakers(map, config, group, rooms);
     const std::string others = group.size() == 2 ? "one of them" : "all but one of them";
-    std::string message = names + " look the same to the localizer: congruent free space (walls within " +
-                          tolerance(ac.geometry_tolerance_m) + ") and " +
-                          content_text(rooms[static_cast<size_t>(group[0])].objects) + " (within " +
-                          tolerance(ac.semantic_tolerance_m) + "). To tell them apart, add " +
-                          (classes.empty() ? "an object of a distinct class"
-                                           : "an object of a class none of them has (" + classes + ")") +
-                          " to " + others + ", or place objects so that the layouts differ by more than " +
-                          tolerance(ac.semantic_tolerance_m);
+    std::string message =
+        names + " look the same to the localizer: congruent free space (walls within " +
+        tolerance(ac.geometry_tolerance_m) + ") and " +
+        content_text(rooms[static_cast<size_t>(group[0])].objects, ac.semantic_tolerance_m) +
+        ". To tell them apart, add " +
+        (classes.empty() ? "an object of a distinct class"
+                         : "an object of a class none of them has (" + classes + ")") +
+        " to " + others + ", or place objects so that the layouts differ by more than " +
+        tolerance(ac.semantic_tolerance_m);
     sink.add(rule::kAmbiguousRooms, std::move(message), room_place(level, static_cast<size_t>(group[0])));
   }
 }
