@@ -2,20 +2,39 @@
 
 #include <filesystem>
 
+#include "core/common/error.hpp"
+#include "core/map/maphisto.hpp"
 #include "core/map/native_format.hpp"
 
 namespace floorcue::cli {
 
 LoadedMap load_map_input(const std::string& path, bool load_images) {
   LoadedMap out;
-  // MAPhisto folders are handled once the importer lands (core/map/maphisto.hpp).
+  if (is_maphisto_path(path)) {
+    // The importer needs the floor plan's size to place pixel rectangles, so it always loads it.
+    MaphistoImport imported = import_maphisto(path);
+    out.map = std::move(imported.map);
+    out.import_warnings = std::move(imported.warnings);
+    out.imported = true;
+    std::error_code ec;
+    const bool folder = std::filesystem::is_directory(path, ec);
+    out.map.path = folder ? std::filesystem::path(path) / kMaphistoConfigName : std::filesystem::path(path);
+    return out;
+  }
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw Error(std::string("a folder without ") + kMaphistoConfigName +
+                    ": expected a map (NAME.floorcue.json) or a MAPhisto folder",
+                {path});
+  }
   out.map = load_semantic_map(path, {.load_images = load_images});
   return out;
 }
 
 void print_import_warnings(const LoadedMap& loaded, std::ostream& out) {
   for (const Diagnostic& d : loaded.import_warnings) {
-    out << "warning: " << (d.where.to_string().empty() ? "" : d.where.to_string() + ": ") << d.message << "\n";
+    const std::string where = d.where.to_string();
+    out << to_string(d.severity) << ": " << (where.empty() ? "" : where + ": ") << d.message << "\n";
   }
 }
 

@@ -21,7 +21,9 @@ function(floorcue_set_warnings target)
                                            -Wimplicit-fallthrough
                                            # {file} for a SourceLocation is idiomatic C++20.
                                            -Wno-missing-field-initializers)
-  if(FLOORCUE_WARNINGS_AS_ERRORS)
+  # Sanitizer instrumentation makes GCC's flow-based warnings (maybe-uninitialized,
+  # array-bounds) fire inside libstdc++; the plain build is the one that enforces warnings.
+  if(FLOORCUE_WARNINGS_AS_ERRORS AND NOT FLOORCUE_SANITIZE)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
 endfunction()

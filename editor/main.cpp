@@ -1,11 +1,99 @@
-#include <QApplication>
+// floorcue-editor [MAP] [--screenshot OUT.png]: the semantic map editor.
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
 
+#include <QApplication>
+#include <QCommandLineParser>
+
+#include "core/common/error.hpp"
+#include "editor/app/file_controller.hpp"
 #include "editor/app/main_window.hpp"
+#include "editor/app/screenshot.hpp"
+#include "editor/app/user_prompts.hpp"
+#include "editor/document/map_document.hpp"
+#include "editor/view/map_view.hpp"
+
+namespace {
+
+// A screenshot (or --help) needs no display: use Qt's offscreen platform unless the user
+// chose one.
+void prefer_offscreen_without_window(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const bool no_window = std::strncmp(argv[i], "--screenshot", 12) == 0 ||
+                           std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0 ||
+                           std::strcmp(argv[i], "--version") == 0;
+    if (no_window && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  }
+}
+
+QSize parse_size(const QString& text) {
+  const QStringList parts = text.split('x');
+  bool ok_w = false;
+  bool ok_h = false;
+  const QSize size = parts.size() == 2 ? QSize(parts[0].toInt(&ok_w), parts[1].toInt(&ok_h)) : QSize();
+  return ok_w && ok_h && size.width() > 0 && size.height() > 0 ? size : QSize();
+}
+
+int screenshot(floorcue::editor::MainWindow& window, const QCommandLineParser& args) {
+  const QSize size = parse_size(args.value("size"));
+  if (!size.isValid()) {
+    std::cerr << "floorcue-editor: --size must be WIDTHxHEIGHT, got " << args.value("size").toStdString()
+              << "\n";
+    return 2;
+  }
+  window.resize(size);
+  window.show();
+  QApplication::processEvents();
+  if (floorcue::editor::MapDocument* doc = window.document()) {
+    if (args.isSet("select-room")) doc->set_selected_room(args.value("select-room").toInt());
+    if (args.isSet("select-object")) doc->set_selected_objects({args.value("select-object").toInt()});
+  }
+  window.view()->fit_to_window();
+  window.wait_for_lint(60000);  // show the findings of the map, not "Linting…"
+  try {
+    floorcue::editor::save_screenshot(window, args.value("screenshot").toStdString());
+  } catch (const floorcue::Error& e) {
+    std::cerr << "floorcue-editor: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  prefer_offscreen_without_window(argc, argv);
   QApplication app(argc, argv);
   QApplication::setApplicationName("floorcue-editor");
+  QApplication::setOrganizationName("floorcue");
+  QApplication::setApplicationVersion("0.1.0");
+
+  QCommandLineParser args;
+  args.setApplicationDescription(
+      "Edit abstract semantic maps (rooms and object rectangles over a floor plan).");
+  args.addHelpOption();
+  args.addVersionOption();
+  args.addPositionalArgument("MAP", "A NAME.floorcue.json map to open.", "[MAP]");
+  args.addOption({"screenshot", "Load MAP, render the window offscreen to OUT.png and exit.", "OUT.png"});
+  args.addOption({"size", "Window size for --screenshot (default 1400x900).", "WxH", "1400x900"});
+  args.addOption({"select-room", "With --screenshot: select this room id first.", "ID"});
+  args.addOption({"select-object", "With --screenshot: select this object id first.", "ID"});
+  args.process(app);
+  if (args.positionalArguments().size() > 1) {
+    std::cerr << "floorcue-editor: at most one MAP\n";
+    return 2;
+  }
+  const bool shot = args.isSet("screenshot");
+
   floorcue::editor::MainWindow window;
+  if (shot) window.set_prompts(std::make_unique<floorcue::editor::ConsolePrompts>());
+  if (!args.positionalArguments().isEmpty()) {
+    const bool opened = window.open_map(args.positionalArguments().front().toStdString());
+    if (!opened && shot) return 2;  // the error is on stderr
+  }
+  if (shot) return screenshot(window, args);
   window.show();
+  if (window.document() == nullptr) window.files()->offer_untitled_recovery();
   return QApplication::exec();
 }

@@ -247,8 +247,11 @@ FloorPlan read_floor_plan(ConfigReader& r, const Json& doc) {
     r.fail(b.pointer,
            "the map block needs image, resolution and origin (no map_server YAML next to it has them)");
   }
-  const std::string where = r.at(b.pointer).to_string();
-  validate_map_server_params(b.params, where);
+  try {
+    validate_map_server_params(b.params, r.config().string());
+  } catch (const Error& e) {
+    r.fail(b.pointer, e.message());
+  }
   FloorPlan fp;
   fp.params = b.params;
   const fs::path image = fs::absolute(r.folder() / b.params.image);

@@ -174,13 +174,13 @@ void migrate_semantic_map_json(Json& doc, const std::string& file) {
                     std::to_string(SemanticMap::kVersion) + "); update floorcue",
                 {file, 0, 0, "/version"});
   }
-  // Each step upgrades version N to N + 1 in place. Version 1 is the first release, so the
-  // chain is empty today; a change to the format adds its step here and bumps kVersion.
-  using Step = void (*)(Json&);
-  constexpr Step kSteps[] = {nullptr};
+  // Each step upgrades version N to N + 1 in place. Version 1 is the first release, so there
+  // is no step yet; a change to the format adds `case N:` here and bumps kVersion.
   for (int from = version; from < SemanticMap::kVersion; ++from) {
-    const Step step = kSteps[from - 1];
-    if (step != nullptr) step(doc);
+    switch (from) {
+      default:
+        break;
+    }
     doc["version"] = from + 1;
   }
 }

@@ -1,15 +1,117 @@
 #pragma once
 
+#include <filesystem>
+#include <memory>
+
 #include <QMainWindow>
+
+#include "core/map/geometry.hpp"
+
+class QAction;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QMenu;
+class QUndoGroup;
+class QUndoView;
 
 namespace floorcue::editor {
 
-// The editor's main window. The full editor (issue 7) grows from here.
-class MainWindow : public QMainWindow {
+class ClassPalette;
+class FileController;
+class LintPanel;
+class LintRunner;
+class MapDocument;
+class MapScene;
+class MapView;
+class ObjectList;
+class RoomPanel;
+class ToolManager;
+class UserPrompts;
+
+// The editor window: the map view in the middle, the class palette, rooms, objects and undo
+// history in docks, the tools in a toolbar. It wires widgets to the current document; the
+// work itself is done by the document, the commands, the tools and the FileController.
+class MainWindow final : public QMainWindow {
   Q_OBJECT
 
  public:
   explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  [[nodiscard]] FileController* files() const { return files_; }
+  [[nodiscard]] MapDocument* document() const;
+  [[nodiscard]] MapView* view() const { return view_; }
+  [[nodiscard]] MapScene* scene() const { return scene_.get(); }
+  [[nodiscard]] ToolManager* tools() const { return tools_; }
+  [[nodiscard]] ClassPalette* palette() const { return palette_; }
+  [[nodiscard]] RoomPanel* room_panel() const { return room_panel_; }
+  [[nodiscard]] ObjectList* object_list() const { return object_list_; }
+  [[nodiscard]] LintRunner* lint_runner() const { return lint_; }
+  [[nodiscard]] LintPanel* lint_panel() const { return lint_panel_; }
+  // Runs the event loop until the lint of the current map is done (or `timeout_ms` passed).
+  bool wait_for_lint(int timeout_ms);
+  // Replaces how the window asks the user things (tests answer with a script).
+  void set_prompts(std::unique_ptr<UserPrompts> prompts);
+
+  bool open_map(const std::filesystem::path& path);
+
+  // Edit operations on the current selection (also bound to menu actions and shortcuts).
+  void delete_selection();
+  void duplicate_selection();
+  void apply_class_to_selection();
+  void select_all();
+  void escape();
+  // Replaces the level's rooms with automatic ones (core/map/room_segmentation), undoably.
+  void segment_rooms();
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void create_docks();
+  void create_actions();
+  void create_file_menu();
+  void create_edit_menu();
+  void create_view_menu();
+  void create_tool_bar();
+  void create_status_bar();
+  void rebuild_recent_menu();
+  void on_document_changed(MapDocument* document);
+  void update_title();
+  void update_actions();
+  void show_cursor(const Point2& world);
+  void new_from_floor_plan();
+  void open_dialog();
+
+  std::unique_ptr<UserPrompts> prompts_;
+  FileController* files_;
+  ToolManager* tools_;
+  LintRunner* lint_;
+  MapView* view_;
+  std::unique_ptr<MapScene> scene_;
+  ClassPalette* palette_ = nullptr;
+  RoomPanel* room_panel_ = nullptr;
+  ObjectList* object_list_ = nullptr;
+  LintPanel* lint_panel_ = nullptr;
+  QUndoView* history_ = nullptr;
+  QUndoGroup* undo_group_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QMenu* view_menu_ = nullptr;
+  QComboBox* level_combo_ = nullptr;
+  QAction* level_combo_action_ = nullptr;
+  QDoubleSpinBox* grid_spin_ = nullptr;
+  QLabel* cursor_label_ = nullptr;
+  QLabel* zoom_label_ = nullptr;
+  QAction* undo_action_ = nullptr;
+  QAction* redo_action_ = nullptr;
+  QAction* save_action_ = nullptr;
+  QAction* save_as_action_ = nullptr;
+  QAction* export_action_ = nullptr;
+  QAction* segment_action_ = nullptr;
+  QAction* delete_action_ = nullptr;
+  QAction* duplicate_action_ = nullptr;
+  QAction* apply_class_action_ = nullptr;
 };
 
 }  // namespace floorcue::editor

@@ -1,0 +1,97 @@
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/map_input.hpp"
+#include "cli/room_segmentation_options.hpp"
+#include "core/common/error.hpp"
+#include "core/map/native_format.hpp"
+#include "core/map/room_segmentation.hpp"
+
+namespace floorcue::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RoomsSegmentOptions {
+  std::string map;
+  std::string out;
+  bool in_place = false;
+  RoomSegmentationConfig config;
+};
+
+// Floor plan references stay valid when the map is written into another folder.
+void rebase_images(SemanticMap& map, const fs::path& out_file) {
+  const fs::path out_dir = fs::absolute(out_file).parent_path();
+  for (Level& level : map.levels) {
+    const fs::path image = fs::absolute(map.base_dir() / level.floor_plan.image);
+    level.floor_plan.image = fs::relative(image, out_dir).generic_string();
+  }
+}
+
+void print_summary(const SemanticMap& map, const std::vector<size_t>& old_counts, std::ostream& out) {
+  for (const Level& level : map.levels) {
+    const size_t i = static_cast<size_t>(&level - map.levels.data());
+    out << "level " << level.id << ": " << level.rooms.size() << " rooms (replacing " << old_counts[i]
+        << ")\n";
+    for (const Room& r : level.rooms) {
+      const Rect box = bounding_box(r.region);
+      out << "  room " << std::setw(3) << r.id << ": " << std::fixed << std::setprecision(1) << std::setw(7)
+          << signed_area(r.region) << " m2, centre (" << std::setprecision(2) << box.center().x() << ", "
+          << box.center().y() << "), " << r.region.size() << " vertices\n";
+    }
+  }
+}
+
+int run_rooms_segment(const RoomsSegmentOptions& o) {
+  LoadedMap loaded = load_map_input(o.map);
+  print_import_warnings(loaded, std::cerr);
+  if (o.in_place && loaded.imported) {
+    throw Error("--in-place rewrites native maps only; write a floorcue map with -o OUT.floorcue.json",
+                {o.map});
+  }
+  SemanticMap& map = loaded.map;
+  std::vector<size_t> old_counts;
+  for (const Level& level : map.levels) old_counts.push_back(level.rooms.size());
+  (void)resegment_rooms(map, o.config);
+  print_summary(map, old_counts, std::cout);
+  if (o.in_place) {
+    save_semantic_map(map, map.path);
+    std::cout << map.path.string() << ": rewritten\n";
+  } else if (!o.out.empty()) {
+    rebase_images(map, o.out);
+    save_semantic_map(map, o.out);
+    std::cout << o.out << ": written\n";
+  } else {
+    std::cout << "(nothing written: use -o OUT.floorcue.json or --in-place)\n";
+  }
+  return kExitOk;
+}
+
+void register_rooms(CLI::App& app, Runner& run) {
+  CLI::App* sub = app.add_subcommand("rooms", "Work on the rooms of a map");
+  sub->require_subcommand(1);
+  auto o = std::make_shared<RoomsSegmentOptions>();
+  CLI::App* seg = sub->add_subcommand(
+      "segment",
+      "Replace the rooms of every level with rooms segmented automatically from its floor plan "
+      "(docs/room-segmentation.md). Names and categories of the old rooms are dropped; objects stay. "
+      "Without -o or --in-place it only prints the rooms it would create and writes nothing");
+  seg->add_option("map", o->map, "A map (NAME.floorcue.json) or a MAPhisto folder / floor.config")
+      ->required();
+  CLI::Option* out = seg->add_option("-o,--output", o->out, "Write the result to this map file");
+  seg->add_flag("--in-place", o->in_place, "Rewrite MAP itself (atomically; native maps only)")
+      ->excludes(out);
+  add_room_segmentation_options(seg, o->config);
+  seg->callback([o, &run] { run = [o] { return run_rooms_segment(*o); }; });
+}
+
+}  // namespace
+
+FLOORCUE_COMMAND(70, register_rooms);
+
+}  // namespace floorcue::cli

@@ -1,0 +1,93 @@
+#include "core/localization/beam_end_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace floorcue {
+
+namespace {
+
+// floor() for the cell index of a coordinate; exact for |x| < 2^23.
+inline int floor_to_int(float x) {
+  const int i = static_cast<int>(x);
+  return i - static_cast<int>(x < static_cast<float>(i));
+}
+
+}  // namespace
+
+BeamEndModel::BeamEndModel(const OccupancyGrid& grid, BeamEndConfig config)
+    : config_(config),
+      edt_(DistanceField::build(grid, config.obstacles)),
+      width_(grid.width_px()),
+      height_(grid.height_px()),
+      origin_x_m_(grid.origin_m().x()),
+      origin_y_m_(grid.origin_m().y()),
+      cells_per_m_(1.0 / grid.resolution_m_per_px()),
+      norm_(1.0 / (std::sqrt(2.0 * std::numbers::pi) * config.sigma_obs_m)) {
+  const double inv_two_var = 1.0 / (2.0 * config_.sigma_obs_m * config_.sigma_obs_m);
+  const auto cost_of = [&](double d_m) {
+    const double d = std::min(d_m, config_.r_max_m);
+    return static_cast<float>(d * d * inv_two_var);
+  };
+  const auto w = static_cast<size_t>(width_);
+  cost_.resize(w * static_cast<size_t>(height_) + 1);
+  for (int row = 0; row < height_; ++row) {
+    const auto bottom_row = static_cast<size_t>(height_ - 1 - row);
+    for (int col = 0; col < width_; ++col) cost_[bottom_row * w + static_cast<size_t>(col)] = cost_of(edt_.distance_m(col, row));
+  }
+  cost_.back() = cost_of(config_.r_max_m);
+}
+
+double BeamEndModel::beam_likelihood(double x_m, double y_m) const {
+  const int col = static_cast<int>(std::floor((x_m - origin_x_m_) * cells_per_m_));
+  const int row = static_cast<int>(std::floor((y_m - origin_y_m_) * cells_per_m_));
+  const bool inside = col >= 0 && row >= 0 && col < width_ && row < height_;
+  const size_t idx = inside ? static_cast<size_t>(row) * static_cast<size_t>(width_) + static_cast<size_t>(col)
+                            : cost_.size() - 1;
+  return norm_ * std::exp(-static_cast<double>(cost_[idx]));
+}
+
+double BeamEndModel::likelihood(const Pose2& pose, const BeamEnds& ends) const {
+  ParticleSet one;
+  one.resize(1);
+  one.set_pose(0, pose);
+  one.weight[0] = 1.0;
+  reweight(one, 0, 1, ends);
+  return one.weight[0];
+}
+
+void BeamEndModel::reweight(ParticleSet& particles, size_t begin, size_t end, const BeamEnds& ends) const {
+  const size_t k_beams = ends.size();
+  if (k_beams == 0) return;
+  // Beam end points in cells, so that the inner loop is two multiply-adds and a lookup.
+  std::vector<float> bx(k_beams);
+  std::vector<float> by(k_beams);
+  const auto scale = static_cast<float>(cells_per_m_);
+  for (size_t k = 0; k < k_beams; ++k) {
+    bx[k] = ends.x_m[k] * scale;
+    by[k] = ends.y_m[k] * scale;
+  }
+  const float* cost = cost_.data();
+  const auto outside = static_cast<unsigned>(cost_.size() - 1);
+  const auto w = static_cast<unsigned>(width_);
+  const auto h = static_cast<unsigned>(height_);
+  const double inv_k = 1.0 / static_cast<double>(k_beams);
+  for (size_t i = begin; i < end; ++i) {
+    const auto c = static_cast<float>(std::cos(particles.yaw_rad[i]));
+    const auto s = static_cast<float>(std::sin(particles.yaw_rad[i]));
+    const auto gx = static_cast<float>((particles.x_m[i] - origin_x_m_) * cells_per_m_);
+    const auto gy = static_cast<float>((particles.y_m[i] - origin_y_m_) * cells_per_m_);
+    float sum = 0.0F;
+    for (size_t k = 0; k < k_beams; ++k) {
+      const auto col = static_cast<unsigned>(floor_to_int(gx + c * bx[k] - s * by[k]));
+      const auto row = static_cast<unsigned>(floor_to_int(gy + s * bx[k] + c * by[k]));
+      // Negative indices wrap to huge unsigned values, so one comparison per axis suffices.
+      const unsigned idx = (col < w && row < h) ? row * w + col : outside;
+      sum += cost[idx];
+    }
+    particles.weight[i] *= norm_ * std::exp(-static_cast<double>(sum) * inv_k);
+  }
+}
+
+}  // namespace floorcue

@@ -1,0 +1,290 @@
+#include "core/localization/localizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/error.hpp"
+#include "core/localization/resampling.hpp"
+
+namespace floorcue {
+
+namespace {
+
+constexpr uint64_t kMainStream = 1;
+constexpr uint64_t kMotionStream = 2;
+
+template <class... Ts>
+struct Overloaded : Ts... {
+  using Ts::operator()...;
+};
+
+MotionModel make_motion_model(const MotionSection& m) {
+  if (m.model == MotionModelKind::kDiffDrive) return MotionModel(DiffDriveMotionModel(m.diff_drive));
+  return MotionModel(OmniMotionModel(m.omni));
+}
+
+const Level& level_at(const SemanticMap& map, size_t index) {
+  if (index >= map.levels.size()) {
+    throw Error("the map has " + std::to_string(map.levels.size()) + " level(s); level " + std::to_string(index) +
+                " does not exist");
+  }
+  const Level& level = map.levels[index];
+  if (level.floor_plan.grid.empty()) throw Error("level \"" + level.id + "\" has no floor plan image loaded");
+  return level;
+}
+
+bool moved_enough(const Pose2& motion, const UpdateSection& u) {
+  return std::hypot(motion.x_m, motion.y_m) >= u.min_distance_m || std::abs(motion.yaw_rad) >= u.min_rotation_rad;
+}
+
+}  // namespace
+
+Localizer::Localizer(const SemanticMap& map, size_t level_index, const LogHeader& header, LocalizerConfig config,
+                     const BearingMasks* visibility, const RoomClassifier* rooms)
+    : level_(level_at(map, level_index)),
+      grid_(level_.floor_plan.grid),
+      config_(std::move(config)),
+      motion_(make_motion_model(config_.motion)),
+      beam_end_(grid_, config_.lidar.beam_end),
+      interpreter_(map.classes, header, config_.semantic.detections),
+      assembler_(header),
+      free_cells_(CellSampler::free_cells(grid_)),
+      rooms_(rooms),
+      pool_(std::make_unique<ParallelBlocks>(std::max(1, config_.threads))),
+      rng_(Rng::for_stream(config_.seed, kMainStream)) {
+  if (config_.particles == 0) throw Error("the filter needs at least one particle");
+  if (free_cells_.empty()) throw Error("the floor plan of level \"" + level_.id + "\" has no free cell");
+  if (uses_semantics(config_.method)) {
+    if (visibility == nullptr) throw Error(std::string("method ") + to_string(config_.method) + " needs a visibility map");
+    if (visibility->classes() != static_cast<int>(map.classes.size())) {
+      throw Error("the visibility map has " + std::to_string(visibility->classes()) + " classes, the map " +
+                  std::to_string(map.classes.size()));
+    }
+    semantic_.emplace(*visibility, grid_, config_.semantic.model);
+  }
+  if (config_.initial_pose) {
+    init_gaussian(particles_, config_.particles, config_.initial_pose->mean, config_.initial_pose->stddev, rng_);
+    initialized_ = true;
+    stats_.initialization = "tracking";
+  } else if (uses_rooms(config_.method)) {
+    if (rooms_ == nullptr) {
+      throw Error(std::string("method ") + to_string(config_.method) + " needs a room classifier (train-rooms)");
+    }
+    std::vector<std::string> names;
+    for (const ObjectClass& c : map.classes) names.push_back(c.name);
+    room_inference_.emplace(*rooms_, std::move(names), config_.rooms.min_probability);
+  } else {
+    init_from_sampler(particles_, config_.particles, free_cells_, rng_);
+    initialized_ = true;
+    stats_.initialization = "global";
+  }
+  if (initialized_) estimate_ = estimate_pose(particles_, config_.estimate, pool_.get());
+}
+
+Localizer::~Localizer() = default;
+
+void Localizer::for_each_block(const Reweight& fn) {
+  const size_t n = particles_.size();
+  pool_->run(block_count(n), [&](size_t b) { fn(block_begin(b), block_end(b, n)); });
+}
+
+// The filter step, one pipeline (STYLE.md rule 8): propagate -> reweight -> normalize ->
+// resample -> estimate. Weights accumulate between resamplings: they are multiplied by the
+// observation likelihood and normalised, never overwritten (the reference overwrote them).
+void Localizer::correct(double t_s, UpdateKind kind, const Reweight& reweight) {
+  apply_pending_motion();  // propagate: the particles reach the latest odometry
+  for_each_block([&](size_t begin, size_t end) {
+    reweight(begin, end);
+    if (!config_.free_space_only) return;
+    for (size_t i = begin; i < end; ++i) {  // p(x | m) = 0 outside the free space
+      const Eigen::Vector2i c = grid_.world_to_cell({particles_.x_m[i], particles_.y_m[i]});
+      if (!grid_.is_free(c.x(), c.y())) particles_.weight[i] = 0.0;
+    }
+  });
+  // The weights were normalised, so their sum is the mean likelihood of the observation.
+  const double mean_likelihood = normalize_weights(particles_.weight);
+  if (!(mean_likelihood > 0.0) || !std::isfinite(mean_likelihood)) {
+    init_from_sampler(particles_, config_.particles, free_cells_, rng_);  // lost everything: start over
+    ++stats_.reinitializations;
+  } else if (kind == UpdateKind::kLidar) {
+    update_recovery(mean_likelihood);
+  }
+  const bool resampled = resample_if_needed();
+  estimate_ = estimate_pose(particles_, config_.estimate, pool_.get());
+  ++(kind == UpdateKind::kLidar ? stats_.lidar_updates : stats_.semantic_updates);
+  if (on_update) on_update({t_s, kind, resampled});
+}
+
+void Localizer::update_recovery(double mean_likelihood) {
+  if (config_.recovery.mode != RecoveryMode::kAugmented) return;
+  // Augmented MCL (Thrun et al., Table 8.3), on the LiDAR likelihood only: the semantic
+  // model's likelihoods have another scale.
+  if (w_slow_ == 0.0) {
+    w_slow_ = w_fast_ = mean_likelihood;
+    return;
+  }
+  w_slow_ += config_.recovery.alpha_slow * (mean_likelihood - w_slow_);
+  w_fast_ += config_.recovery.alpha_fast * (mean_likelihood - w_fast_);
+}
+
+double Localizer::injection_fraction() const {
+  switch (config_.recovery.mode) {
+    case RecoveryMode::kNone: return 0.0;
+    case RecoveryMode::kFixed: return config_.recovery.fraction;
+    case RecoveryMode::kAugmented:
+      if (w_slow_ <= 0.0) return 0.0;
+      return std::clamp(1.0 - w_fast_ / w_slow_, 0.0, config_.recovery.max_fraction);
+  }
+  return 0.0;
+}
+
+bool Localizer::resample_if_needed() {
+  const size_t n = particles_.size();
+  const double neff = effective_sample_size(particles_.weight);
+  const double inject = injection_fraction();
+  // Augmented MCL also resamples when it wants to inject (1% or more): a kidnapped robot's
+  // particles can all be equally wrong, and then the effective sample size stays high.
+  const bool augmented_wants = config_.recovery.mode == RecoveryMode::kAugmented && inject >= 0.01;
+  if (neff >= config_.resampling.min_effective_fraction * static_cast<double>(n) && !augmented_wants) return false;
+  const auto injected = std::min(n, static_cast<size_t>(std::llround(inject * static_cast<double>(n))));
+  const std::vector<size_t> keep = low_variance_resample(particles_.weight, n - injected, rng_);
+  scratch_.resize(n);
+  for (size_t m = 0; m < keep.size(); ++m) scratch_.set_pose(m, particles_.pose(keep[m]));
+  for (size_t m = keep.size(); m < n; ++m) scratch_.set_pose(m, free_cells_.sample(rng_));
+  std::swap(particles_, scratch_);
+  particles_.set_uniform_weights();
+  ++stats_.resamplings;
+  stats_.injected_particles += injected;
+  if (injected > 0 && config_.recovery.mode == RecoveryMode::kAugmented) w_slow_ = w_fast_ = 0.0;  // as AMCL
+  return true;
+}
+
+void Localizer::process(const LogRecord& record) {
+  const double t_s = record_time_s(record);
+  if (pending_frame_ && t_s != pending_frame_->t_s) flush_frame();
+  if (!first_t_s_) first_t_s_ = t_s;
+  if (initialized_ && !stats_.initialized_t_s) stats_.initialized_t_s = t_s;
+  maybe_initialize(t_s);
+  std::visit(Overloaded{
+                 [&](const OdomRecord& r) { handle_odometry(r); },
+                 [&](const ScanRecord& r) {
+                   for (const MergedScan& merged : assembler_.add(r)) handle_scan(merged);
+                 },
+                 [&](const DetectionsRecord& r) {
+                   if (!pending_frame_) pending_frame_ = interpreter_.start_frame(t_s);
+                   interpreter_.add(r, *pending_frame_);
+                 },
+                 [](const GroundTruthRecord&) {},  // evaluation only: never used to localize
+             },
+             record);
+}
+
+void Localizer::finish() {
+  if (pending_frame_) flush_frame();
+}
+
+void Localizer::handle_odometry(const OdomRecord& odom) {
+  ++stats_.odometry_records;
+  if (!last_odom_) {
+    last_odom_ = odom.pose;
+    odom_at_last_lidar_ = odom.pose;
+    return;
+  }
+  const Pose2 increment = between(*last_odom_, odom.pose);  // yaw difference wrapped
+  last_odom_ = odom.pose;
+  if (!initialized_) return;
+  chunk_ = compose(chunk_, increment);
+  if (moved_enough(chunk_, config_.update)) draw_motion_noise();
+}
+
+void Localizer::apply_pending_motion() {
+  if (chunk_ == applied_) return;
+  const Pose2 rest = between(applied_, chunk_);
+  for_each_block([&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) particles_.set_pose(i, compose(particles_.pose(i), rest));
+  });
+  applied_ = chunk_;
+}
+
+// Samples the motion model for the odometry travelled since the last draw. Each particle is
+// x = x0 (+) applied, so it restarts from x0 = x (+) applied^-1 with a noisy chunk.
+void Localizer::draw_motion_noise() {
+  const Pose2 undo = inverse(applied_);
+  const uint64_t draw = noise_draws_++;
+  pool_->run(block_count(particles_.size()), [&](size_t b) {
+    Rng rng = Rng::for_stream(config_.seed, kMotionStream, draw, b);
+    for (size_t i = block_begin(b); i < block_end(b, particles_.size()); ++i) {
+      particles_.set_pose(i, motion_.sample(compose(particles_.pose(i), undo), chunk_, rng));
+    }
+  });
+  chunk_ = applied_ = Pose2{};
+}
+
+void Localizer::handle_scan(const MergedScan& scan) {
+  ++stats_.merged_scans;
+  if (!initialized_) return;
+  const Pose2 odom_now = last_odom_.value_or(Pose2{});
+  if (had_lidar_update_ && !moved_enough(between(odom_at_last_lidar_, odom_now), config_.update)) return;
+  had_lidar_update_ = true;
+  odom_at_last_lidar_ = odom_now;
+  BeamEnds ends = scan.ends;
+  if (uses_semantics(config_.method) && config_.lidar.mask_dynamic) {
+    std::vector<DetectionCone> cones;
+    for (const TimedCone& c : dynamic_cones_) {
+      if (scan.t_s - c.t_s <= config_.lidar.mask_max_age_s) cones.push_back(c.cone);
+    }
+    ends = mask_beams(ends, cones);
+  }
+  dynamic_cones_.clear();  // used at this LiDAR update only
+  ends = subsample_beams(ends, config_.lidar.max_beams);
+  if (ends.size() == 0) return;
+  correct(scan.t_s, UpdateKind::kLidar,
+          [&](size_t begin, size_t end) { beam_end_.reweight(particles_, begin, end, ends); });
+}
+
+void Localizer::flush_frame() {
+  DetectionFrame frame = std::move(*pending_frame_);
+  pending_frame_.reset();
+  ++stats_.detection_frames;
+  stats_.unknown_class_detections += static_cast<size_t>(frame.unknown_class_detections);
+  // Dynamic objects mask beams at the next LiDAR update; stale ones are dropped.
+  std::erase_if(dynamic_cones_, [&](const TimedCone& c) { return frame.t_s - c.t_s > config_.lidar.mask_max_age_s; });
+  for (const DetectionCone& cone : frame.dynamic_cones) dynamic_cones_.push_back({frame.t_s, cone});
+  if (!initialized_ && room_inference_) {
+    room_inference_->add_frame(frame.class_counts);
+    if (room_inference_->frames() >= config_.rooms.frames) initialize(frame.t_s);
+  }
+  if (!initialized_ || !semantic_ || frame.cues.empty()) return;
+  correct(frame.t_s, UpdateKind::kSemantic,
+          [&](size_t begin, size_t end) { semantic_->reweight(particles_, begin, end, frame.cues); });
+}
+
+void Localizer::maybe_initialize(double t_s) {
+  if (!initialized_ && first_t_s_ && t_s - *first_t_s_ >= config_.rooms.max_wait_s) initialize(t_s);
+}
+
+// Hierarchical initialisation (Sec. III-F): particles only in rooms of the inferred category;
+// uniform over the free space when the classifier is unsure or no room of the category has
+// a free cell (so it can never loop looking for one).
+void Localizer::initialize(double t_s) {
+  const RoomInference::Decision d = room_inference_->decide();
+  CellSampler rooms;
+  if (d.confident) rooms = CellSampler::free_cells_in_category(grid_, level_, d.category);
+  if (!rooms.empty()) {
+    init_from_sampler(particles_, config_.particles, rooms, rng_);
+    stats_.initialization = "rooms of category \"" + d.category + "\" (p = " + std::to_string(d.probability) + ", " +
+                            std::to_string(d.frames) + " frames)";
+  } else {
+    init_from_sampler(particles_, config_.particles, free_cells_, rng_);
+    stats_.initialization = d.frames == 0     ? "global (no detection frame to classify)"
+                            : !d.confident    ? "global (room classifier unsure: \"" + d.category +
+                                                 "\" p = " + std::to_string(d.probability) + ")"
+                                              : "global (no free cell in a room of category \"" + d.category + "\")";
+  }
+  initialized_ = true;
+  stats_.initialized_t_s = t_s;
+  chunk_ = applied_ = Pose2{};
+  estimate_ = estimate_pose(particles_, config_.estimate, pool_.get());
+}
+
+}  // namespace floorcue

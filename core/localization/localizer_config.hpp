@@ -1,0 +1,114 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "core/localization/beam_end_model.hpp"
+#include "core/localization/detection_frame.hpp"
+#include "core/localization/motion_model.hpp"
+#include "core/localization/pose_estimate.hpp"
+#include "core/localization/semantic_model.hpp"
+
+namespace floorcue {
+
+// The ablation of the paper (Table V): which semantic levels are used.
+enum class Method {
+  kMcl,    // LiDAR only
+  kHmcl,   // + room-category initialisation (Sec. III-F)
+  kSmcl,   // + semantic visibility model (Sec. III-D) and dynamic-object beam masking
+  kHsmcl,  // both
+};
+[[nodiscard]] const char* to_string(Method method);
+[[nodiscard]] Method method_from_string(const std::string& name);  // Error for unknown names
+[[nodiscard]] inline bool uses_semantics(Method m) { return m == Method::kSmcl || m == Method::kHsmcl; }
+[[nodiscard]] inline bool uses_rooms(Method m) { return m == Method::kHmcl || m == Method::kHsmcl; }
+
+enum class MotionModelKind { kOmni, kDiffDrive };
+
+struct MotionSection {
+  MotionModelKind model = MotionModelKind::kOmni;  // the paper's robot is holonomic
+  OmniMotionConfig omni;
+  DiffDriveMotionConfig diff_drive;
+};
+
+// When the LiDAR model runs, and when motion noise is drawn (Table II).
+struct UpdateSection {
+  double min_distance_m = 0.1;     // d_xy
+  double min_rotation_rad = 0.03;  // d_theta
+};
+
+struct LidarSection {
+  BeamEndConfig beam_end;
+  size_t max_beams = 100;          // beams per update after merging, evenly subsampled
+  bool mask_dynamic = true;        // dynamic detections mask beams (methods with semantics)
+  double mask_max_age_s = 0.5;     // a detection older than this at scan time masks nothing
+};
+
+struct SemanticSection {
+  SemanticConfig model;
+  DetectionConfig detections;
+  int visibility_bins = 36;  // bearing bins of the visibility map (the paper's code: 36)
+};
+
+struct ResamplingSection {
+  // Resample when the effective sample size falls below this fraction of the particles.
+  double min_effective_fraction = 0.5;
+};
+
+enum class RecoveryMode {
+  kNone,
+  kFixed,      // replace `fraction` of the particles at every resampling
+  kAugmented,  // augmented MCL (Thrun et al. Table 8.3): max(0, 1 - w_fast / w_slow)
+};
+
+// Random particle injection, uniform over the free cells, at resampling time.
+struct RecoverySection {
+  RecoveryMode mode = RecoveryMode::kAugmented;
+  double fraction = 0.0;       // kFixed: share of particles replaced at each resampling
+  double alpha_slow = 0.001;   // kAugmented: long-term average rate of the LiDAR likelihood
+  double alpha_fast = 0.1;     // kAugmented: short-term average rate
+  double max_fraction = 0.25;  // kAugmented: never replace more than this share at once
+};
+
+// Room-category initialisation (Sec. III-F; methods hmcl, hsmcl, global localization only).
+struct RoomsSection {
+  int frames = 10;               // detection frames classified before initialising (the reference: 10)
+  double max_wait_s = 10.0;      // initialise anyway after this long (uniform if no frame was seen)
+  double min_probability = 0.5;  // below this mean probability the classifier is "unsure": uniform
+};
+
+struct InitialPose {
+  Pose2 mean;
+  Pose2 stddev{0.5, 0.5, 0.2};
+};
+
+struct LocalizerConfig {
+  Method method = Method::kHsmcl;
+  size_t particles = 10000;
+  uint64_t seed = 1;
+  int threads = 1;
+  MotionSection motion;
+  UpdateSection update;
+  LidarSection lidar;
+  SemanticSection semantic;
+  ResamplingSection resampling;
+  RecoverySection recovery;
+  RoomsSection rooms;
+  EstimateConfig estimate;
+  // Particles outside the free space of the floor plan get weight 0 at every correction.
+  bool free_space_only = true;
+  std::optional<InitialPose> initial_pose;  // tracking; none = global localization
+};
+
+// Reads localizer.json (schemas/localizer-config.schema.json): every field optional, the
+// defaults are the ones above. Errors name the file, line and JSON pointer.
+[[nodiscard]] LocalizerConfig parse_localizer_config(std::string_view text, const std::string& file);
+[[nodiscard]] LocalizerConfig load_localizer_config(const std::filesystem::path& path);
+[[nodiscard]] nlohmann::ordered_json to_json(const LocalizerConfig& config);
+
+}  // namespace floorcue

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "core/localization/bearing_masks.hpp"
+#include "core/localization/detection_frame.hpp"
+#include "core/localization/particle_set.hpp"
+#include "core/map/occupancy_grid.hpp"
+
+namespace floorcue {
+
+struct SemanticConfig {
+  // d given to a cue whose class is not visible from the particle's cell (or a particle off
+  // the map). Eq. (4) gives d in [0, 2] for a visible class; the reference adds 10 to a
+  // distance whose visible range is [0, 1], i.e. its likelihood for a lone unseen cue is
+  // exp(-10), which this default reproduces: 5 times the worst visible cue.
+  double not_visible_distance = 10.0;
+};
+
+// The semantic visibility model (paper Sec. III-D): for a cue with base-frame bearing b^ seen
+// from pose (x, y, theta), the world bearing is theta + b^ and
+//   d = 1 - max_{b in B(cell, class)} cos(b - (theta + b^))        (Eq. 3-4)
+//   p_S = exp(-d)                                                  (Eq. 5)
+// and the cues of one observation combine by the geometric mean (Eq. 6):
+//   p(z^S | x) = exp(-(1/K) sum_k d_k).
+class SemanticModel {
+ public:
+  // `masks` must cover `grid` cell for cell (Error otherwise); both must outlive the model.
+  SemanticModel(const BearingMasks& masks, const OccupancyGrid& grid, SemanticConfig config);
+
+  // d of Eq. (4) for one cue, or the not-visible distance.
+  [[nodiscard]] double distance(const Pose2& pose, const SemanticCue& cue) const;
+  // Eq. (5) + (6); 1 for no cues.
+  [[nodiscard]] double likelihood(const Pose2& pose, const std::vector<SemanticCue>& cues) const;
+  // weight[i] *= likelihood(pose i) for particles [begin, end).
+  void reweight(ParticleSet& particles, size_t begin, size_t end, const std::vector<SemanticCue>& cues) const;
+
+ private:
+  const BearingMasks& masks_;
+  SemanticConfig config_;
+  int width_ = 0;
+  int height_ = 0;
+  double origin_x_m_ = 0.0;
+  double origin_y_m_ = 0.0;
+  double cells_per_m_ = 0.0;
+};
+
+}  // namespace floorcue

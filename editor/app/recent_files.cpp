@@ -1,0 +1,31 @@
+#include "editor/app/recent_files.hpp"
+
+#include <QFileInfo>
+#include <QSettings>
+
+namespace floorcue::editor {
+
+namespace {
+constexpr const char* kKey = "recentFiles";
+}  // namespace
+
+QStringList RecentFiles::list() { return QSettings().value(kKey).toStringList(); }
+
+void RecentFiles::add(const QString& path) {
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  QStringList files = list();
+  files.removeAll(absolute);
+  files.prepend(absolute);
+  while (files.size() > kMaxEntries) files.removeLast();
+  QSettings().setValue(kKey, files);
+}
+
+void RecentFiles::remove(const QString& path) {
+  QStringList files = list();
+  files.removeAll(QFileInfo(path).absoluteFilePath());
+  QSettings().setValue(kKey, files);
+}
+
+void RecentFiles::clear() { QSettings().remove(kKey); }
+
+}  // namespace floorcue::editor

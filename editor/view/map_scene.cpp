@@ -1,0 +1,218 @@
+#include "editor/view/map_scene.hpp"
+
+#include <algorithm>
+
+#include <QGraphicsPixmapItem>
+#include <QPen>
+
+#include "editor/document/map_document.hpp"
+#include "editor/view/floor_plan_image.hpp"
+#include "editor/view/map_items.hpp"
+#include "editor/view/scene_coords.hpp"
+
+namespace floorcue::editor {
+
+MapScene::MapScene(MapDocument* document, QObject* parent) : QGraphicsScene(parent), document_(document) {
+  const auto on_level = [this](auto fn) {
+    return [this, fn](int level, int id) {
+      if (level == document_->level_index()) (this->*fn)(id);
+    };
+  };
+  connect(document_, &MapDocument::objectAdded, this, on_level(&MapScene::update_object));
+  connect(document_, &MapDocument::objectChanged, this, on_level(&MapScene::update_object));
+  connect(document_, &MapDocument::objectRemoved, this, on_level(&MapScene::remove_object_item));
+  connect(document_, &MapDocument::roomChanged, this, on_level(&MapScene::update_room));
+  connect(document_, &MapDocument::roomsReset, this, [this](int level) {
+    if (level == document_->level_index()) rebuild_rooms();
+  });
+  connect(document_, &MapDocument::categoriesChanged, this, &MapScene::rebuild_rooms);
+  connect(document_, &MapDocument::levelChanged, this, &MapScene::rebuild);
+  connect(document_, &MapDocument::selectionChanged, this, &MapScene::update_selection);
+  rebuild();
+}
+
+MapScene::~MapScene() = default;
+
+QRectF MapScene::map_rect() const {
+  if (floor_plan_ != nullptr) return floor_plan_->sceneBoundingRect();
+  QRectF r;
+  for (const auto& [id, item] : rooms_) r |= item->sceneBoundingRect();
+  for (const auto& [id, item] : objects_) r |= item->sceneBoundingRect();
+  return r.isEmpty() ? QRectF(-1, -1, 2, 2) : r;
+}
+
+void MapScene::rebuild() {
+  clear();  // deletes every item
+  objects_.clear();
+  rooms_.clear();
+  labels_.clear();
+  handles_.clear();
+  floor_plan_ = nullptr;
+  const OccupancyGrid& grid = document_->level().floor_plan.grid;
+  if (!grid.empty()) {
+    floor_plan_ = addPixmap(QPixmap::fromImage(floor_plan_image(grid)));
+    floor_plan_->setTransformationMode(Qt::FastTransformation);  // crisp cells when zoomed in
+    floor_plan_->setTransform(QTransform::fromScale(grid.resolution_m_per_px(), grid.resolution_m_per_px()));
+    floor_plan_->setPos(to_scene(grid.corner(0, 0)));
+    floor_plan_->setZValue(z::kFloorPlan);
+  }
+  draft_ = addRect(QRectF());
+  draft_->setZValue(z::kOverlay);
+  draft_->setVisible(false);
+  rebuild_rooms();
+  for (const Object& o : document_->level().objects) update_object(o.id);
+  const QRectF r = map_rect();
+  const double margin = 0.25 * std::max(r.width(), r.height());
+  setSceneRect(r.adjusted(-margin, -margin, margin, margin));
+  update_selection();
+}
+
+void MapScene::rebuild_rooms() {
+  for (const auto& [id, item] : rooms_) delete item;
+  for (const auto& [id, label] : labels_) delete label;
+  rooms_.clear();
+  labels_.clear();
+  for (const Room& r : document_->level().rooms) update_room(r.id);
+  update_selection();
+}
+
+void MapScene::update_object(int id) {
+  const Object* object = document_->level().find_object(id);
+  if (object == nullptr) return remove_object_item(id);
+  ObjectItem*& item = objects_[id];
+  if (item == nullptr) {
+    item = new ObjectItem(id);
+    addItem(item);
+  }
+  item->update_from(*object, class_color(document_->map(), object->class_name));
+  item->setVisible(class_visible(object->class_name));
+  item->set_highlighted(document_->selected_objects().contains(id));
+}
+
+void MapScene::remove_object_item(int id) {
+  const auto it = objects_.find(id);
+  if (it == objects_.end()) return;
+  delete it->second;
+  objects_.erase(it);
+}
+
+void MapScene::update_room(int id) {
+  const Room* room = document_->level().find_room(id);
+  RoomItem*& item = rooms_[id];
+  RoomLabel*& label = labels_[id];
+  if (room == nullptr) {
+    delete item;
+    delete label;
+    rooms_.erase(id);
+    labels_.erase(id);
+    return;
+  }
+  if (item == nullptr) {
+    item = new RoomItem(id);
+    addItem(item);
+    label = new RoomLabel();
+    addItem(label);
+  }
+  item->update_from(*room, category_tint(document_->map(), room->category));
+  label->update_from(*room);
+  item->set_highlighted(document_->selected_room() == id);
+}
+
+void MapScene::update_selection() {
+  for (const auto& [id, item] : objects_) item->set_highlighted(document_->selected_objects().contains(id));
+  for (const auto& [id, item] : rooms_) item->set_highlighted(document_->selected_room() == id);
+}
+
+int MapScene::object_at(const QPointF& scene_pos) const {
+  const ObjectItem* best = nullptr;
+  for (const auto& [id, item] : objects_) {
+    if (!item->isVisible() || !item->rect().contains(scene_pos)) continue;
+    if (best == nullptr || item->zValue() > best->zValue()) best = item;
+  }
+  return best == nullptr ? -1 : best->id();
+}
+
+std::set<int> MapScene::objects_in(const QRectF& scene_rect) const {
+  std::set<int> ids;
+  const QRectF r = scene_rect.normalized();
+  for (const auto& [id, item] : objects_) {
+    if (item->isVisible() && r.intersects(item->rect())) ids.insert(id);
+  }
+  return ids;
+}
+
+int MapScene::room_at(const Point2& world) const {
+  const Level& level = document_->level();
+  int best = -1;
+  double best_area = 0;
+  for (int id : level.rooms_at(world)) {
+    const double area = std::abs(signed_area(level.find_room(id)->region));
+    if (best < 0 || area < best_area) {
+      best = id;
+      best_area = area;
+    }
+  }
+  return best;
+}
+
+void MapScene::set_class_visible(const std::string& class_name, bool visible) {
+  if (visible == class_visible(class_name)) return;
+  if (visible) {
+    hidden_classes_.erase(class_name);
+  } else {
+    hidden_classes_.insert(class_name);
+  }
+  for (const Object& o : document_->level().objects) {
+    if (o.class_name == class_name) update_object(o.id);
+  }
+  emit classVisibilityChanged();
+}
+
+bool MapScene::class_visible(const std::string& class_name) const {
+  return !hidden_classes_.contains(class_name);
+}
+
+void MapScene::preview_object_rect(int id, const Rect& rect) {
+  if (const auto it = objects_.find(id); it != objects_.end()) it->second->setRect(to_scene(rect));
+}
+
+void MapScene::preview_room_region(int id, const Polygon& region) {
+  const auto it = rooms_.find(id);
+  if (it == rooms_.end()) return;
+  QPolygonF polygon;
+  for (const Point2& p : region) polygon << to_scene(p);
+  it->second->setPolygon(polygon);
+}
+
+void MapScene::end_previews() {
+  for (const Object& o : document_->level().objects) update_object(o.id);
+  for (const Room& r : document_->level().rooms) update_room(r.id);
+  set_draft_rect({}, {});
+  set_handles({});
+}
+
+void MapScene::set_draft_rect(const QRectF& scene_rect, const QColor& color) {
+  draft_->setVisible(!scene_rect.isNull());
+  if (scene_rect.isNull()) return;
+  QPen pen(color.isValid() ? color.darker(150) : QColor(20, 110, 255), 1.5, Qt::DashLine);
+  pen.setCosmetic(true);
+  draft_->setPen(pen);
+  QColor fill = color.isValid() ? color : QColor(20, 110, 255);
+  fill.setAlpha(60);
+  draft_->setBrush(fill);
+  draft_->setRect(scene_rect.normalized());
+}
+
+void MapScene::set_handles(const std::vector<QPointF>& scene_points) {
+  while (handles_.size() > scene_points.size()) {
+    delete handles_.back();
+    handles_.pop_back();
+  }
+  while (handles_.size() < scene_points.size()) {
+    handles_.push_back(new HandleItem());
+    addItem(handles_.back());
+  }
+  for (size_t i = 0; i < scene_points.size(); ++i) handles_[i]->setPos(scene_points[i]);
+}
+
+}  // namespace floorcue::editor

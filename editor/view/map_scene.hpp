@@ -1,0 +1,78 @@
+#pragma once
+
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <QGraphicsScene>
+
+#include "core/map/geometry.hpp"
+
+class QGraphicsPixmapItem;
+class QGraphicsRectItem;
+
+namespace floorcue::editor {
+
+class MapDocument;
+class ObjectItem;
+class RoomItem;
+class RoomLabel;
+class HandleItem;
+
+// The graphics of the current level (scene units: metres, y flipped; see scene_coords.hpp).
+// It mirrors the document: every item is rebuilt from the model when the document says an
+// element changed. Tools may show previews (a dragged rectangle, handles, a rubber band) but
+// never change the model through the scene.
+class MapScene final : public QGraphicsScene {
+  Q_OBJECT
+
+ public:
+  explicit MapScene(MapDocument* document, QObject* parent = nullptr);
+  ~MapScene() override;
+
+  [[nodiscard]] MapDocument* document() const { return document_; }
+  // World rectangle of the floor plan (the part worth fitting into the window).
+  [[nodiscard]] QRectF map_rect() const;
+
+  // Hit tests on what is visible. object_at: the topmost object under the point, -1 if none.
+  [[nodiscard]] int object_at(const QPointF& scene_pos) const;
+  [[nodiscard]] std::set<int> objects_in(const QRectF& scene_rect) const;
+  // The smallest room whose region contains the point, -1 if none.
+  [[nodiscard]] int room_at(const Point2& world) const;
+
+  // Show/hide objects of a class (view state, not saved with the map).
+  void set_class_visible(const std::string& class_name, bool visible);
+  [[nodiscard]] bool class_visible(const std::string& class_name) const;
+
+  // Previews shown while a tool drags; end_previews() restores what the model says.
+  void preview_object_rect(int id, const Rect& rect);
+  void preview_room_region(int id, const Polygon& region);
+  void end_previews();
+  // A dashed rectangle (drawing, rubber band); an empty rect hides it.
+  void set_draft_rect(const QRectF& scene_rect, const QColor& color);
+  // Handles at these scene points (empty: none).
+  void set_handles(const std::vector<QPointF>& scene_points);
+
+ signals:
+  void classVisibilityChanged();
+
+ private:
+  void rebuild();
+  void rebuild_rooms();
+  void update_object(int id);
+  void update_room(int id);
+  void remove_object_item(int id);
+  void update_selection();
+
+  MapDocument* document_;
+  QGraphicsPixmapItem* floor_plan_ = nullptr;
+  QGraphicsRectItem* draft_ = nullptr;
+  std::map<int, ObjectItem*> objects_;
+  std::map<int, RoomItem*> rooms_;
+  std::map<int, RoomLabel*> labels_;
+  std::vector<HandleItem*> handles_;
+  std::set<std::string> hidden_classes_;
+};
+
+}  // namespace floorcue::editor

@@ -1,0 +1,127 @@
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "core/map/native_format.hpp"
+#include "tests/support/test_support.hpp"
+
+namespace floorcue {
+namespace {
+
+namespace fs = std::filesystem;
+
+// tests/data/rooms/small-office: a corridor and five rooms behind 0.9 m doors (see
+// make_small_office.py), 240 x 160 px at 0.05 m/px, origin (-1, 2).
+fs::path small_office() { return test::test_data_dir() / "rooms" / "small-office"; }
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+TEST(NewCommand, FromYamlWritesAMapWithSegmentedRoomsAndDefaultClasses) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "maps" / "office.floorcue.json";
+  fs::create_directories(out.parent_path());
+  const auto r = test::run_floorcue("new " + q(small_office() / "small-office.yaml") + " -o " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const SemanticMap map = load_semantic_map(out);
+  EXPECT_EQ(map.name, "office");
+  EXPECT_EQ(map.classes, default_classes());
+  EXPECT_EQ(map.categories, default_categories());
+  ASSERT_EQ(map.levels.size(), 1u);
+  const Level& level = map.levels[0];
+  EXPECT_EQ(level.rooms.size(), 6u);
+  EXPECT_TRUE(level.objects.empty());
+  EXPECT_EQ(level.floor_plan.grid.width_px(), 240);
+  EXPECT_DOUBLE_EQ(level.floor_plan.params.origin_x_m, -1.0);
+  // Referenced relative to the output's folder, not copied.
+  EXPECT_EQ(level.floor_plan.image,
+            fs::relative(small_office() / "small-office.pgm", out.parent_path()).generic_string());
+  EXPECT_FALSE(fs::exists(out.parent_path() / "small-office.pgm"));
+  for (const Room& room : level.rooms) {
+    EXPECT_TRUE(room.name.empty());
+    EXPECT_TRUE(room.category.empty());
+    EXPECT_GT(signed_area(room.region), 4.0) << "room " << room.id;
+  }
+}
+
+TEST(NewCommand, FromImageUsesResolutionAndOrigin) {
+  test::TempDir tmp;
+  const fs::path out = tmp / "plain.floorcue.json";
+  const auto r = test::run_floorcue("new " + q(small_office() / "small-office.pgm") +
+                                    " --resolution 0.1 --origin=-3.5,4 -o " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const SemanticMap map = load_semantic_map(out);
+  const FloorPlan& fp = map.levels[0].floor_plan;
+  EXPECT_DOUBLE_EQ(fp.params.resolution_m_per_px, 0.1);
+  EXPECT_DOUBLE_EQ(fp.params.origin_x_m, -3.5);
+  EXPECT_DOUBLE_EQ(fp.params.origin_y_m, 4.0);
+  // At 0.1 m/px the 18 px doors are 1.8 m wide, wider than the default door width.
+  EXPECT_EQ(map.levels[0].rooms.size(), 1u);
+  const Rect box = bounding_box(map.levels[0].rooms[0].region);
+  EXPECT_GE(box.x_min_m, -3.5);
+  EXPECT_LE(box.x_max_m, -3.5 + 24.0);
+}
+
+TEST(NewCommand, DoorWidthOptionReachesTheSegmentation) {
+  test::TempDir tmp;
+  const auto r = test::run_floorcue("new " + q(small_office() / "small-office.yaml") +
+                                    " --door-width 0.5 -o " + q(tmp / "a.floorcue.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(load_semantic_map(tmp / "a.floorcue.json").levels[0].rooms.size(), 1u);  // doors stay open
+}
+
+TEST(NewCommand, BareImageWithoutResolutionIsAnError) {
+  test::TempDir tmp;
+  const auto r = test::run_floorcue("new " + q(small_office() / "small-office.pgm") + " -o " +
+                                    q(tmp / "x.floorcue.json"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--resolution"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("small-office.pgm"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(tmp / "x.floorcue.json"));
+}
+
+TEST(NewCommand, YamlWithoutResolutionIsAnError) {
+  test::TempDir tmp;
+  fs::copy_file(small_office() / "small-office.pgm", tmp / "plan.pgm");
+  test::write_text(tmp / "plan.yaml", "image: plan.pgm\norigin: [0, 0, 0]\nnegate: 0\n");
+  const auto r = test::run_floorcue("new " + q(tmp / "plan.yaml") + " -o " + q(tmp / "x.floorcue.json"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("plan.yaml"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("resolution"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(tmp / "x.floorcue.json"));
+}
+
+TEST(NewCommand, MissingImageIsAnError) {
+  test::TempDir tmp;
+  test::write_text(tmp / "plan.yaml", "image: gone.png\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  auto r = test::run_floorcue("new " + q(tmp / "plan.yaml") + " -o " + q(tmp / "x.floorcue.json"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("gone.png"), std::string::npos) << r.err;
+  r = test::run_floorcue("new " + q(tmp / "nothing.png") + " --resolution 0.05 -o " +
+                         q(tmp / "x.floorcue.json"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("nothing.png"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(tmp / "x.floorcue.json"));
+}
+
+TEST(NewCommand, RefusesToReplaceAFileUnlessForced) {
+  test::TempDir tmp;
+  test::write_text(tmp / "x.floorcue.json", "precious");
+  const std::string args =
+      "new " + q(small_office() / "small-office.yaml") + " -o " + q(tmp / "x.floorcue.json");
+  auto r = test::run_floorcue(args);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(test::read_text(tmp / "x.floorcue.json"), "precious");
+  r = test::run_floorcue(args + " --force");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(load_semantic_map(tmp / "x.floorcue.json").levels[0].rooms.size(), 6u);
+}
+
+TEST(NewCommand, HelpDescribesBothForms) {
+  const auto r = test::run_floorcue("new --help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("--resolution"), std::string::npos);
+  EXPECT_NE(r.out.find("--door-width"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace floorcue

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/cad/cad_reader.hpp"
+
+namespace floorcue::test {
+
+// A Python 3 that can `import ezdxf` (FLOORCUE_PYTHON, python3 on PATH, /usr/bin/python3), or "".
+[[nodiscard]] const std::string& python_with_ezdxf();
+
+// The drawings of tests/data/cad/make_drawings.py, written once per test run into a temporary
+// folder; empty when they cannot be made (no ezdxf, or the script failed: see stderr).
+[[nodiscard]] const std::filesystem::path& cad_drawings_dir();
+
+[[nodiscard]] std::filesystem::path cad_test_data(const std::string& name);  // tests/data/cad/<name>
+
+}  // namespace floorcue::test
+
+// Skips when this build has no CAD support (no GDAL).
+#define FLOORCUE_REQUIRE_CAD()                                                        \
+  do {                                                                                \
+    if (!::floorcue::cad_support_available())                                         \
+      GTEST_SKIP() << "this build has no CAD support (GDAL not found); skipping";     \
+  } while (0)
+
+// Skips when the ezdxf drawings cannot be made (python3-ezdxf missing) or there is no CAD support.
+#define FLOORCUE_REQUIRE_EZDXF_DRAWINGS()                                                          \
+  do {                                                                                             \
+    FLOORCUE_REQUIRE_CAD();                                                                        \
+    if (::floorcue::test::cad_drawings_dir().empty())                                              \
+      GTEST_SKIP() << "python3 with ezdxf (Debian python3-ezdxf) not available; skipping";         \
+  } while (0)

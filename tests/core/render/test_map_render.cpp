@@ -1,0 +1,181 @@
+#include "core/render/map_render.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "core/common/error.hpp"
+#include "core/map/native_format.hpp"
+#include "core/render/png.hpp"
+#include "tests/support/test_support.hpp"
+
+namespace floorcue {
+namespace {
+
+SemanticMap tiny_map() { return load_semantic_map(test::test_data_dir() / "render/tiny/tiny.floorcue.json"); }
+
+// Only the map: margins are then 10 px (scale 2) on every side, and floor-plan cell (u, v)
+// covers image pixels [10 + 2u, 12 + 2u) x [10 + 2v, 12 + 2v).
+RenderOptions bare(int scale = 2) {
+  RenderOptions o;
+  o.scale = scale;
+  o.legend = false;
+  o.scale_bar = false;
+  o.title = false;
+  o.room_labels = false;
+  return o;
+}
+
+Rgb at(const cv::Mat& image, int x, int y) {
+  const cv::Vec3b v = image.at<cv::Vec3b>(y, x);
+  return {v[2], v[1], v[0]};
+}
+
+// Longest run of black pixels in a row.
+int longest_black_run(const cv::Mat& image, int y) {
+  int best = 0;
+  int run = 0;
+  for (int x = 0; x < image.cols; ++x) {
+    run = at(image, x, y) == Rgb{0, 0, 0} ? run + 1 : 0;
+    best = std::max(best, run);
+  }
+  return best;
+}
+
+TEST(RenderMap, PaintsHandComputedColoursAtHandComputedPixels) {
+  const SemanticMap map = tiny_map();
+  const cv::Mat image = render_map(map, map.levels[0], bare());
+  ASSERT_EQ(image.cols, 8 * 2 + 20);
+  ASSERT_EQ(image.rows, 6 * 2 + 20);
+  EXPECT_EQ(at(image, 2, 2), Rgb(255, 255, 255));  // margin
+  EXPECT_EQ(at(image, 9, 9), Rgb(128, 128, 128));  // frame around the map
+  EXPECT_EQ(at(image, 10, 10), Rgb(0, 0, 0));      // wall, cell (0, 0)
+  EXPECT_EQ(at(image, 25, 19), Rgb(0, 0, 0));      // wall, cell (7, 4)
+  // Room A (office: palette 0 = (66, 146, 198)) at alpha round(0.3 * 255) = 77 over white, cell
+  // (1, 1): r = (66 * 77 + 255 * 178 + 127) / 255 = 198, g = 222, b = 238.
+  EXPECT_EQ(at(image, 12, 12), Rgb(198, 222, 238));
+  // Room B (kitchen: palette 2 = (65, 171, 93)), cell (4, 1): (198, 230, 206).
+  EXPECT_EQ(at(image, 18, 12), Rgb(198, 230, 206));
+  // Cell (6, 4) is unknown: grey, even though room B's polygon covers it.
+  EXPECT_EQ(at(image, 22, 18), Rgb(200, 200, 200));
+  // The sink, cells (5..6, 2..3) = pixels x 20..23, y 14..17: a 1 px outline in its colour
+  // (31, 119, 180), inside it the colour at alpha round(0.35 * 255) = 89 over room B's tint:
+  // r = (31 * 89 + 198 * 166 + 127) / 255 = 140, g = (119 * 89 + 230 * 166 + 127) / 255 = 191,
+  // b = (180 * 89 + 206 * 166 + 127) / 255 = 197.
+  EXPECT_EQ(at(image, 20, 14), Rgb(31, 119, 180));
+  EXPECT_EQ(at(image, 23, 17), Rgb(31, 119, 180));
+  EXPECT_EQ(at(image, 21, 15), Rgb(140, 191, 197));
+  EXPECT_EQ(at(image, 22, 16), Rgb(140, 191, 197));
+  EXPECT_EQ(at(image, 19, 15), Rgb(198, 230, 206));  // just left of the sink: room B again
+}
+
+TEST(RenderMap, ScaleBarIsTheRoundLengthAtTheMapsPixelsPerMetre) {
+  const SemanticMap map = tiny_map();
+  RenderOptions o = bare();
+  o.scale_bar = true;
+  // 0.5 m/px at scale 2 = 4 px/m; the bar may be up to max(40, 16 / 4) = 40 px: 10 m = 40 px.
+  cv::Mat image = render_map(map, map.levels[0], o);
+  // The bar's rows: below the map (y 10..21), 10 px padding, 5 px ticks, then 5 bar rows: 37..41.
+  EXPECT_EQ(longest_black_run(image, 39), 40);
+  EXPECT_EQ(at(image, 10, 39), Rgb(0, 0, 0));
+  EXPECT_EQ(at(image, 49, 39), Rgb(0, 0, 0));
+  // Scale 5: 10 px/m, up to 40 px: 2 m = 20 px (5 m = 50 px is too long).
+  o.scale = 5;
+  image = render_map(map, map.levels[0], o);
+  const int ui_pad = 25;                                 // pad 10 px x max(1, 5 / 2)
+  const int bar_row = ui_pad + 6 * 5 + ui_pad + 13 + 6;  // ticks 12.5 -> 13 px, then the bar's middle
+  EXPECT_EQ(longest_black_run(image, bar_row), 20);
+}
+
+TEST(RenderMap, SameMapGivesTheSameBytes) {
+  const SemanticMap map = tiny_map();
+  const std::string first = encode_png(render_map(map, map.levels[0]));
+  const std::string second = encode_png(render_map(tiny_map(), tiny_map().levels[0]));
+  EXPECT_EQ(first, second);
+  EXPECT_GT(first.size(), 100u);
+}
+
+TEST(RenderMap, ElementOrderDoesNotChangeThePicture) {
+  const SemanticMap map =
+      load_semantic_map(test::source_dir() / "maps/demo-office/demo-office.floorcue.json");
+  SemanticMap shuffled = map;
+  std::mt19937 rng(7);
+  std::shuffle(shuffled.levels[0].objects.begin(), shuffled.levels[0].objects.end(), rng);
+  std::shuffle(shuffled.levels[0].rooms.begin(), shuffled.levels[0].rooms.end(), rng);
+  EXPECT_EQ(encode_png(render_map(map, map.levels[0])), encode_png(render_map(shuffled, shuffled.levels[0])));
+}
+
+TEST(RenderMap, LegendAndTitleWidenTheCanvasButKeepTheMapPixels) {
+  const SemanticMap map = tiny_map();
+  const cv::Mat plain = render_map(map, map.levels[0], bare());
+  RenderOptions o = bare();
+  o.legend = true;
+  o.title = true;
+  const Legend legend = map_legend(map, map.levels[0], o);
+  ASSERT_EQ(legend.sections.size(), 2u);
+  EXPECT_EQ(legend.sections[0].entries[0].label, "office (1)");
+  EXPECT_EQ(legend.sections[0].entries[1].label, "kitchen (1)");
+  EXPECT_EQ(legend.sections[1].entries[0].label, "sink (1)");
+  const Canvas canvas = make_map_canvas(map.levels[0], o, legend, default_title(map, map.levels[0]));
+  const cv::Rect area = canvas.map_area_px();
+  EXPECT_EQ(area.size(), cv::Size(16, 12));
+  EXPECT_GT(canvas.width_px(), plain.cols + legend_size(legend).width);
+  EXPECT_GT(area.y, 10);
+  const cv::Mat full = render_map(map, map.levels[0], o);
+  EXPECT_EQ(full.cols, canvas.width_px());
+  // The floor plan lands at the map area: a wall there, a room tint one cell in.
+  EXPECT_EQ(at(full, area.x, area.y), Rgb(0, 0, 0));
+  EXPECT_EQ(at(full, area.x + 2, area.y + 2), Rgb(198, 222, 238));
+}
+
+TEST(RenderMap, DefaultTitleNamesMapAndLevel) {
+  SemanticMap map = tiny_map();
+  EXPECT_EQ(default_title(map, map.levels[0]), "tiny - level 0");
+  map.levels[0].name = "Ground";
+  map.name.clear();
+  EXPECT_EQ(default_title(map, map.levels[0]), "tiny - level 0 (Ground)");  // from the file name
+}
+
+TEST(RenderMap, UnknownCategoriesAndClassesAreListedAsUnlisted) {
+  SemanticMap map = tiny_map();
+  map.levels[0].rooms[0].category = "lab";
+  map.levels[0].rooms[1].category = "";
+  map.levels[0].objects.push_back({2, "robot", {0.0, 3.0, 0.5, 3.5}});
+  const Legend legend = map_legend(map, map.levels[0]);
+  EXPECT_EQ(legend.sections[0].entries[0].label, "lab (1, unlisted)");
+  EXPECT_EQ(legend.sections[0].entries[1].label, "(no category) (1)");
+  EXPECT_EQ(legend.sections[1].entries[1].label, "robot (1, unlisted)");
+  EXPECT_NO_THROW((void)render_map(map, map.levels[0]));
+}
+
+TEST(RenderMap, BadInputIsAClearError) {
+  SemanticMap map = tiny_map();
+  RenderOptions o;
+  o.scale = 0;
+  EXPECT_THROW((void)render_map(map, map.levels[0], o), Error);
+  o.scale = kMaxRenderScale + 1;
+  EXPECT_THROW((void)render_map(map, map.levels[0], o), Error);
+  try {
+    (void)find_level(map, "7");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no level '7' (levels: 0)"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(&find_level(map, ""), &map.levels[0]);
+  map.levels[0].floor_plan.grid = OccupancyGrid();
+  EXPECT_THROW((void)render_map(map, map.levels[0]), Error);
+}
+
+TEST(LabelPoint, IsTheCentroidOrInsideTheWidestSpan) {
+  const Polygon square{{0.0, 0.0}, {2.0, 0.0}, {2.0, 2.0}, {0.0, 2.0}};
+  EXPECT_TRUE(label_point(square).isApprox(Point2(1.0, 1.0)));
+  // A U shape: the centroid (x = 3) falls in the notch; the label goes into a wider arm.
+  const Polygon u{{0.0, 0.0}, {6.0, 0.0}, {6.0, 4.0}, {5.0, 4.0},
+                  {5.0, 1.0}, {1.0, 1.0}, {1.0, 4.0}, {0.0, 4.0}};
+  const Point2 p = label_point(u);
+  EXPECT_TRUE(contains(u, p)) << p.transpose();
+}
+
+}  // namespace
+}  // namespace floorcue
