@@ -41,6 +41,32 @@ cv::Mat clearance_px(const cv::Mat& free) {
   return dist(cv::Rect(1, 1, free.cols, free.rows)).clone();
 }
 
+// `free` plus the islands: 8-connected pieces of wall that touch neither the grid's border nor
+// more than `max_island_cells` cells (pillars, columns, furniture drawn into the plan). They
+// must not split the room around them into two seeds, so clearance is measured as if they
+// were not there. Growth still only labels truly free cells.
+cv::Mat free_without_islands(const cv::Mat& free, double max_island_cells) {
+  cv::Mat walls = (free == 0);
+  cv::Mat pieces;
+  cv::Mat stats;
+  cv::Mat centroids;
+  const int n = cv::connectedComponentsWithStats(walls, pieces, stats, centroids, 8, CV_32S);
+  std::vector<bool> island(static_cast<size_t>(n), false);
+  for (int l = 1; l < n; ++l) {
+    const int x = stats.at<int>(l, cv::CC_STAT_LEFT);
+    const int y = stats.at<int>(l, cv::CC_STAT_TOP);
+    const int w = stats.at<int>(l, cv::CC_STAT_WIDTH);
+    const int h = stats.at<int>(l, cv::CC_STAT_HEIGHT);
+    const bool touches_border = x == 0 || y == 0 || x + w == free.cols || y + h == free.rows;
+    island[static_cast<size_t>(l)] = !touches_border && stats.at<int>(l, cv::CC_STAT_AREA) <= max_island_cells;
+  }
+  cv::Mat out = free.clone();
+  for (int i = 0; i < free.rows * free.cols; ++i) {
+    if (island[static_cast<size_t>(pieces.at<int>(i))]) out.at<uchar>(i) = 1;
+  }
+  return out;
+}
+
 // Seeds: 4-connected areas with clearance above `threshold_px`, then one seed for every free
 // area that holds none. Labels 1..N in row-major order of the first cell.
 cv::Mat seed_labels(const cv::Mat& free, const cv::Mat& clearance, double threshold_px) {
@@ -137,7 +163,9 @@ RoomSegmentation segment_rooms(const OccupancyGrid& grid, const RoomSegmentation
   if (grid.empty()) return out;
   const double res = grid.resolution_m_per_px();
   const cv::Mat free = free_cells(grid);
-  const cv::Mat clearance = clearance_px(free);
+  // Islands up to a door-wide square (a pillar, a cabinet) do not split rooms.
+  const double door_px = config.door_width_m / res;
+  const cv::Mat clearance = clearance_px(free_without_islands(free, door_px * door_px));
   // An opening of n free cells has clearance at most floor((n + 1) / 2) px in its middle, so
   // a threshold of (n_door + 1) / 2 closes every opening of up to n_door = width / res cells.
   cv::Mat seeds = seed_labels(free, clearance, (config.door_width_m / res + 1.0) / 2.0);

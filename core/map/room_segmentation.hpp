@@ -12,7 +12,9 @@ namespace floorcue {
 // Automatic room regions from a floor plan (docs/room-segmentation.md):
 //  1. free space = the grid's free cells (occupied and unknown cells are walls, and so is
 //     everything outside the grid);
-//  2. clearance = Euclidean distance of every free cell to the nearest wall cell;
+//  2. clearance = Euclidean distance of every free cell to the nearest wall cell, where
+//     islands (8-connected wall pieces that touch neither the grid border nor more than a
+//     door-wide square of cells: pillars, columns, furniture) do not count as walls;
 //  3. seeds = 4-connected areas whose clearance exceeds half the door width, so that every
 //     opening up to `door_width_m` wide separates two seeds; a free area that holds no such
 //     cell (narrower than a door everywhere) becomes one seed of its own;

@@ -47,18 +47,18 @@ TEST(NewCommand, FromImageUsesResolutionAndOrigin) {
   test::TempDir tmp;
   const fs::path out = tmp / "plain.floorcue.json";
   const auto r = test::run_floorcue("new " + q(small_office() / "small-office.pgm") +
-                                    " --resolution 0.1 --origin=-3.5,4 -o " + q(out));
+                                    " --resolution 0.125 --origin=-3.5,4 -o " + q(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const SemanticMap map = load_semantic_map(out);
   const FloorPlan& fp = map.levels[0].floor_plan;
-  EXPECT_DOUBLE_EQ(fp.params.resolution_m_per_px, 0.1);
+  EXPECT_DOUBLE_EQ(fp.params.resolution_m_per_px, 0.125);
   EXPECT_DOUBLE_EQ(fp.params.origin_x_m, -3.5);
   EXPECT_DOUBLE_EQ(fp.params.origin_y_m, 4.0);
-  // At 0.1 m/px the 18 px doors are 1.8 m wide, wider than the default door width.
+  // At 0.125 m/px the 18 px doors are 2.25 m wide, wider than the default door width (1.7 m).
   EXPECT_EQ(map.levels[0].rooms.size(), 1u);
   const Rect box = bounding_box(map.levels[0].rooms[0].region);
   EXPECT_GE(box.x_min_m, -3.5);
-  EXPECT_LE(box.x_max_m, -3.5 + 24.0);
+  EXPECT_LE(box.x_max_m, -3.5 + 240 * 0.125);
 }
 
 TEST(NewCommand, DoorWidthOptionReachesTheSegmentation) {

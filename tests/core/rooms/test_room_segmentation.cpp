@@ -113,6 +113,27 @@ TEST(SegmentRooms, AreaNarrowerThanADoorEverywhereIsStillARoom) {
   EXPECT_EQ(uniform_label(seg.labels, 1, 1, 98, 16), 1);
 }
 
+// A 6 x 2.5 m room with a 0.4 x 0.4 m pillar in it: the pillar leaves 0.9 m and 1.2 m gaps to
+// the walls, no wider than doors, yet it stands free and must not cut the room in two.
+TEST(SegmentRooms, PillarStandingFreeDoesNotSplitTheRoom) {
+  OccupancyGrid g(124, 53, kRes, {0.0, 0.0}, 100);
+  carve(g, 1, 1, 120, 50);
+  for (int r = 19; r <= 26; ++r) {
+    for (int c = 40; c <= 47; ++c) g.set_value(c, r, 100);
+  }
+  const RoomSegmentation seg = segment_rooms(g);
+  ASSERT_EQ(seg.rooms.size(), 1u);
+  EXPECT_EQ(seg.labels.at<int>(22, 43), 0);  // the pillar itself is no room
+  EXPECT_EQ(seg.labels.at<int>(22, 10), 1);
+  EXPECT_EQ(seg.labels.at<int>(22, 100), 1);
+
+  // The same wall piece joined to the outer wall is a wall stub, which does separate.
+  for (int r = 1; r < 19; ++r) {
+    for (int c = 40; c <= 47; ++c) g.set_value(c, r, 100);
+  }
+  EXPECT_EQ(segment_rooms(g).rooms.size(), 2u);
+}
+
 TEST(SegmentRooms, EmptyGridGivesNoRooms) {
   EXPECT_TRUE(segment_rooms(OccupancyGrid()).rooms.empty());
   EXPECT_TRUE(segment_rooms(OccupancyGrid(10, 10, kRes, {0.0, 0.0}, 100)).rooms.empty());
