@@ -1,4 +1,4 @@
-#include <algorithm>
+#include <map>
 #include <system_error>
 
 #include "core/common/atomic_write.hpp"
@@ -13,10 +13,10 @@ namespace floorcue {
 
 namespace {
 
-// The importer keeps floor.config's room order, so a finding about a room (and no object)
-// can point at /rooms/<index> of floor.config and name its line.
-void point_rooms_into_config(LintReport& report, const SemanticMap& map, const std::string& config_file) {
-  if (map.levels.size() != 1) return;
+// A finding about a room (and no object) points at the room's entry in floor.config and
+// names its line.
+void point_rooms_into_config(LintReport& report, const std::map<int, std::string>& room_pointers,
+                             const std::string& config_file) {
   std::string text;
   try {
     text = read_file(config_file);
@@ -24,13 +24,11 @@ void point_rooms_into_config(LintReport& report, const SemanticMap& map, const s
     return;  // the import read it a moment ago; without it findings keep their ids only
   }
   const JsonLineIndex lines(text);
-  const std::vector<Room>& rooms = map.levels[0].rooms;
   for (Diagnostic& d : report.findings) {
     if (!d.room_id || d.object_id || !d.where.pointer.empty() || d.where.line != 0) continue;
-    const auto it =
-        std::find_if(rooms.begin(), rooms.end(), [&](const Room& r) { return r.id == *d.room_id; });
-    if (it == rooms.end()) continue;
-    d.where.pointer = "/rooms/" + std::to_string(it - rooms.begin());
+    const auto it = room_pointers.find(*d.room_id);
+    if (it == room_pointers.end()) continue;
+    d.where.pointer = it->second;
     d.where.line = lines.line_of(d.where.pointer);
   }
 }
@@ -67,7 +65,7 @@ LintReport lint_path(const std::filesystem::path& path, const LintConfig& config
   inputs.import_warnings = std::move(imported.warnings);
   LintReport report = lint_map(imported.map, config, inputs);
   report.file = path.string();
-  point_rooms_into_config(report, imported.map, inputs.file);
+  point_rooms_into_config(report, imported.room_pointers, inputs.file);
   return report;
 }
 

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "core/common/diagnostic.hpp"
@@ -56,6 +57,9 @@ inline constexpr const char* kMaphistoRule = "IMPORT";
 struct MaphistoImport {
   SemanticMap map;       // one level; floor plan image path absolute; map.path empty
   Diagnostics warnings;  // every defect found and how it was resolved (rule "IMPORT")
+  // Room id -> JSON pointer of its entry in floor.config ("/rooms/<index>"). Ids may have been
+  // repaired and the map's rooms are sorted by id, so the order alone does not tell.
+  std::map<int, std::string> room_pointers;
 };
 
 // Imports a MAPhisto folder or its floor.config. Defects whose meaning is clear (inverted

@@ -303,7 +303,10 @@ MaphistoImport import_maphisto(const fs::path& path) {
   for (size_t i = 0; i < read.rooms.size(); ++i) room_pointers.push_back(ptr("/rooms", i));
   const auto room_what = [](size_t i) { return "rooms[" + std::to_string(i) + "]"; };
   const std::vector<int> room_ids = repair_ids(r, read.room_ids, room_pointers, "room", room_what);
-  for (size_t i = 0; i < read.rooms.size(); ++i) read.rooms[i].id = room_ids[i];
+  for (size_t i = 0; i < read.rooms.size(); ++i) {
+    read.rooms[i].id = room_ids[i];
+    out.room_pointers[room_ids[i]] = room_pointers[i];
+  }
 
   const cv::Mat labels = maphisto_detail::read_room_labels(r, doc, grid);
   if (!labels.empty()) maphisto_detail::assign_room_regions(r, labels, grid, read.rooms);

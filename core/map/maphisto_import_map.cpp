@@ -81,6 +81,11 @@ const Json& ConfigReader::array(const Json& value, const std::string& pointer, c
 
 namespace {
 
+// "1 piece", "2 pieces", "0 holes".
+std::string count_of(int n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 // Which map_server keys the block sets (the rest come from the YAML or map_server's defaults).
 struct MapBlock {
   MapServerParams params;
@@ -321,8 +326,8 @@ void assign_room_regions(ConfigReader& r, const cv::Mat& labels, const Occupancy
     if (lp.piece_count > 1 || lp.hole_count > 0) {
       r.warn("/rooms/" + std::to_string(index),
              "the roomseg region of this room (value " + std::to_string(lp.label) + ") has " +
-                 std::to_string(lp.piece_count) + " pieces and " + std::to_string(lp.hole_count) +
-                 " holes; its region is the outline of the largest piece (" +
+                 count_of(lp.piece_count, "piece") + " and " + count_of(lp.hole_count, "hole") +
+                 "; its region is the outline of the largest piece (" +
                  std::to_string(lp.dropped_pixels) + " pixels of other pieces dropped, " +
                  std::to_string(lp.hole_pixels) + " hole pixels filled)",
              room.id);

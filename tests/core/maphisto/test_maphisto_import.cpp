@@ -32,7 +32,7 @@ TEST(MaphistoImport, ReportsEveryDefectOfTheFixtureWithItsLine) {
       {"/rooms/1/objects/3/position", 37, "rectangle [37, 2, 41, 4] reaches outside the 40 x 30 px image"},
       {"/rooms/1/id", 32, "room id 0 is already used by rooms[0] (/rooms/0); rooms[1] gets id 6"},
       {"/rooms/0", 18, "(value 1) has 2 pieces and 0 holes"},
-      {"/rooms/1", 29, "(value 2) has 1 pieces and 1 holes"},
+      {"/rooms/1", 29, "(value 2) has 1 piece and 1 hole"},
       {"/roomSeg", 3, "16 pixels of roomseg have value 7 but there is no room 6"},
       {"/rooms/2", 40, "roomseg has no pixels with value 3: this room has no region"},
       {"/rooms/0/objects/3", 26,

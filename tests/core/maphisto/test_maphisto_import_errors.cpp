@@ -2,6 +2,7 @@
 // place and the problem; some near-misses are warnings instead.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -153,9 +154,12 @@ TEST(MaphistoImportWarnings, KeyMissingFromTheMapBlockIsTakenFromTheYaml) {
   Folder f("\"resolution\": 0.1,", "");
   const MaphistoImport im = import_maphisto(f.dir());
   EXPECT_EQ(im.map.levels[0].floor_plan.params.resolution_m_per_px, 0.1);
-  ASSERT_FALSE(im.warnings.empty());
-  EXPECT_EQ(im.warnings[0].where.pointer, "/map");
-  EXPECT_EQ(im.warnings[0].message, "map block has no resolution; taken from plan.yaml");
+  // The fixture's free_thresh disagrees with plan.yaml too; that warning is not this test's.
+  const auto w = std::find_if(im.warnings.begin(), im.warnings.end(),
+                              [](const Diagnostic& d) { return d.where.pointer == "/map"; });
+  ASSERT_NE(w, im.warnings.end());
+  EXPECT_EQ(w->message, "map block has no resolution; taken from plan.yaml");
+  EXPECT_GT(w->where.line, 0);
 }
 
 TEST(MaphistoImportWarnings, OriginThatDisagreesWithTheYaml) {

@@ -98,9 +98,13 @@ TEST(MaphistoRoundTrip, RandomMapsComeBackUnchanged) {
     SemanticMap expected = m;
     for (size_t r = 0; r < l.rooms.size(); ++r) expected.levels[0].rooms[r].region = lb.rooms[r].region;
     test::expect_same_in_maphisto(expected, back.map);
-    // Warnings only for objects reaching past the image (real defects of such a map).
+    // Warnings only for the real defects such a random map has: objects reaching past the
+    // image, and objects lying wholly between rooms (MAPhisto must list every object under
+    // some room, so the export puts it in the nearest one and the import says so).
     for (const Diagnostic& d : back.warnings) {
-      EXPECT_NE(d.message.find("reaches outside"), std::string::npos) << d.message;
+      const bool known = d.message.find("reaches outside") != std::string::npos ||
+                         d.message.find("but covers none of its roomseg pixels") != std::string::npos;
+      EXPECT_TRUE(known) << d.message;
     }
   }
 }
