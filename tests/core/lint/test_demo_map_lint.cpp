@@ -15,18 +15,13 @@ namespace {
 
 std::filesystem::path demo() { return source_dir() / "maps" / "demo-office" / "demo-office.floorcue.json"; }
 
-TEST(LintDemoOffice, HasNoErrorsAndNoAmbiguousRooms) {
-  if (!std::filesystem::exists(demo())) GTEST_SKIP() << "maps/demo-office not present";
+TEST(LintDemoOffice, IsLintClean) {
+  // The quick start and CI lint this map; any finding is a defect of the example.
   const LintReport report = lint_native_file(demo(), {});
-  EXPECT_FALSE(report.fails(Severity::kError));
-  EXPECT_TRUE(findings_of(report, rule::kAmbiguousRooms).empty());
-  // FC401 warnings are allowed here: the example holds 17 chairs and a cardboard box,
-  // dynamic classes (the lead has been told). Any other finding is a defect of the example.
-  for (const Diagnostic& d : report.findings) EXPECT_EQ(d.rule, "FC401") << d.message;
+  for (const Diagnostic& d : report.findings) ADD_FAILURE() << d.rule << ": " << d.message;
 }
 
 TEST(LintDemoOffice, WithoutItsFurnitureAllEightRoomsAreOneAmbiguousGroup) {
-  if (!std::filesystem::exists(demo())) GTEST_SKIP() << "maps/demo-office not present";
   // The floor plan is point-symmetric and the eight rooms are congruent (the south row is
   // the north row turned by 180 degrees): with only the doors left, nothing tells them apart.
   SemanticMap map = load_semantic_map(demo());
