@@ -18,9 +18,10 @@ TextStyle label_style(const LegendStyle& s) {
   return t;
 }
 
+// Headings: a size larger (a thicker Hershey stroke smears at these sizes).
 TextStyle heading_style(const LegendStyle& s) {
   TextStyle t = label_style(s);
-  t.thickness_px = 2;
+  t.font_scale = s.font_scale * 1.15;
   return t;
 }
 

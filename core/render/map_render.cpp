@@ -62,8 +62,9 @@ void check_options(const RenderOptions& o) {
   }
 }
 
-ScaleBar scale_bar_for(const Canvas& canvas) {
-  return choose_scale_bar(canvas.px_per_m(), std::max(40, canvas.map_area_px().width / 4));
+// The longest round length up to a third of the map's width (at least 40 px).
+ScaleBar scale_bar_for(double px_per_m, int map_width_px) {
+  return choose_scale_bar(px_per_m, std::max(40, map_width_px / 3));
 }
 
 const OccupancyGrid& grid_of(const Level& level) {
@@ -184,8 +185,7 @@ Canvas make_map_canvas(const Level& level, const RenderOptions& options, const L
   const cv::Size legend_px = legend_size(legend, l.legend);
   if (legend_px.area() > 0) m.right_px += legend_px.width + l.pad_px;
   if (options.scale_bar) {
-    const ScaleBar bar =
-        choose_scale_bar(options.scale / grid.resolution_m_per_px(), std::max(40, map_w / 4));
+    const ScaleBar bar = scale_bar_for(options.scale / grid.resolution_m_per_px(), map_w);
     m.bottom_px += scale_bar_height(bar, l.bar) + l.pad_px;
     TextStyle label;
     label.font_scale = l.bar.font_scale;
@@ -235,7 +235,7 @@ void draw_map_annotations(Canvas& canvas, const std::string& title, const Legend
   if (options.title) canvas.text_px({area.x, l.pad_px}, title, l.title);
   draw_legend(canvas, {area.x + area.width + l.pad_px, area.y}, legend, l.legend);
   if (options.scale_bar) {
-    const ScaleBar bar = scale_bar_for(canvas);
+    const ScaleBar bar = scale_bar_for(canvas.px_per_m(), area.width);
     const int bottom = area.y + area.height + l.pad_px + l.bar.tick_height_px + l.bar.bar_height_px - 1;
     draw_scale_bar(canvas, {area.x, bottom}, bar, l.bar);
   }

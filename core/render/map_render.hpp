@@ -17,7 +17,7 @@ inline constexpr int kMaxRenderScale = 16;
 struct RenderOptions {
   int scale = 2;            // image pixels per floor-plan cell, 1..kMaxRenderScale
   bool legend = true;       // room categories and the object classes on the level
-  bool scale_bar = true;    // a round length in metres under the map
+  bool scale_bar = true;    // a round length in metres under the map, up to a third of its width
   bool room_labels = true;  // name and "#id" at each room
   bool title = true;
   std::string title_text;             // "" = default_title(map, level)

@@ -59,7 +59,10 @@ bool FileController::open(const fs::path& path) {
   if (is_maphisto_path(path)) return import_maphisto(path);
   std::unique_ptr<MapDocument> loaded;
   try {
-    loaded = std::make_unique<MapDocument>(load_semantic_map(path));
+    // Fingerprint the very bytes that were parsed, so a change right after reading is caught.
+    const std::string text = read_file(path);
+    loaded = std::make_unique<MapDocument>(parse_semantic_map(text, path));
+    loaded->mark_saved(path, fingerprint_bytes(path, text));
   } catch (const std::exception& e) {
     prompts_->show_error(window_, tr("Cannot open %1").arg(qpath(path.filename())),
                          QString::fromStdString(e.what()));
@@ -71,6 +74,7 @@ bool FileController::open(const fs::path& path) {
       try {
         SemanticMap recovered = parse_semantic_map(read_file(kept->autosave), path);
         auto document = std::make_unique<MapDocument>(std::move(recovered));
+        document->mark_saved(path, loaded->disk_fingerprint());  // what is on disk is the file
         document->mark_unsaved_content();
         loaded = std::move(document);
       } catch (const std::exception& e) {

@@ -1,11 +1,11 @@
 #include "editor/app/main_window.hpp"
 
-#include <QCoreApplication>
-#include <QEventLoop>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QLabel>
 #include <QStatusBar>
 #include <QUndoGroup>

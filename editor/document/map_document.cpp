@@ -10,7 +10,6 @@ namespace floorcue::editor {
 
 MapDocument::MapDocument(SemanticMap map, QObject* parent) : QObject(parent), map_(std::move(map)) {
   if (map_.levels.empty()) throw Error("the map has no level", {map_.path.string()});
-  if (!map_.path.empty()) fingerprint_ = fingerprint_file(map_.path);
   connect(&undo_stack_, &QUndoStack::cleanChanged, this,
           [this](bool clean) { emit modifiedChanged(!clean); });
 }
@@ -58,7 +57,8 @@ void MapDocument::save(const std::filesystem::path& path) {
     map_ = before;
     throw;
   }
-  mark_saved(path, fingerprint_file(path));
+  // save_semantic_map wrote exactly the canonical text: fingerprint that, not a re-read.
+  mark_saved(path, fingerprint_bytes(path, to_canonical_text(map_)));
 }
 
 Level& MapDocument::level_mut(int index) {

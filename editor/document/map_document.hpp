@@ -39,7 +39,7 @@ class MapDocument : public QObject {
   void mark_unsaved_content();  // no undo step returns to "clean" until the next save
 
   // The file this document was opened from / last saved to ("" = never saved) and what the
-  // file looked like on disk then.
+  // file looked like on disk then (set by mark_saved; empty until then).
   [[nodiscard]] const std::filesystem::path& path() const { return map_.path; }
   [[nodiscard]] const DiskFingerprint& disk_fingerprint() const { return fingerprint_; }
   // Writes the map to `path` with save_semantic_map (canonical, atomic), rewriting floor plan

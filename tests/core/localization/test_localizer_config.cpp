@@ -28,7 +28,7 @@ TEST(LocalizerConfig, ReadsEverySectionAndRoundTrips) {
     "motion": {"model": "diff_drive", "sigma_odom": [0.1, 0.2, 0.3], "alphas": [1, 2, 3, 4]},
     "update": {"min_distance_m": 0.2, "min_rotation_rad": 0.1},
     "lidar": {"sigma_obs_m": 0.5, "r_max_m": 1.0, "obstacles": "occupied", "max_beams": 60, "mask_dynamic": false},
-    "semantic": {"not_visible_distance": 4, "confidence_thresholds": {"door": 0.8}, "visibility_bins": 72},
+    "semantic": {"not_visible_distance": 4, "confidence_thresholds": {"door": 0.8}, "visibility_bins": 48},
     "recovery": {"mode": "fixed", "fraction": 0.01},
     "rooms": {"frames": 5, "min_probability": 0.6},
     "initial_pose": {"pose": [1, 2, 3], "std": [0.1, 0.1, 0.1]}
@@ -40,7 +40,7 @@ TEST(LocalizerConfig, ReadsEverySectionAndRoundTrips) {
   EXPECT_EQ(c.lidar.beam_end.obstacles, EdtObstacles::kOccupied);
   EXPECT_EQ(c.lidar.max_beams, 60U);
   EXPECT_DOUBLE_EQ(c.semantic.detections.confidence_thresholds.at("door"), 0.8);
-  EXPECT_EQ(c.semantic.visibility_bins, 72);  // the schema allows it, BearingMasks rejects > 64
+  EXPECT_EQ(c.semantic.visibility_bins, 48);
   EXPECT_EQ(c.recovery.mode, RecoveryMode::kFixed);
   EXPECT_EQ(c.rooms.frames, 5);
   ASSERT_TRUE(c.initial_pose);

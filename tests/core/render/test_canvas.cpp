@@ -97,13 +97,17 @@ TEST(Canvas, InvertedRectIsDrawnNormalized) {
 TEST(Canvas, OutlineRectIsACrispBandInsideTheRect) {
   Canvas canvas(OccupancyGrid(10, 10, 1.0, {0.0, 0.0}), 2);
   canvas.outline_rect({1.0, 1.0, 4.0, 4.0}, with_alpha(kRed), 1);
-  // Pixels x, y in [2, 8) at scale 2; the band is one pixel wide.
-  EXPECT_EQ(canvas.pixel(2, 12), kRed);
-  EXPECT_EQ(canvas.pixel(7, 12), kRed);
-  EXPECT_EQ(canvas.pixel(4, 12), kWhite);
-  EXPECT_EQ(canvas.pixel(4, 17), kRed);
-  EXPECT_EQ(canvas.pixel(1, 12), kWhite);
-  EXPECT_EQ(canvas.pixel(8, 12), kWhite);
+  // x from 1 to 4 m -> pixels 2..7; y from 4 m (row 6 -> pixel 12) down to 1 m (pixel 18): 12..17.
+  EXPECT_EQ(canvas.pixel(4, 12), kRed);    // top band
+  EXPECT_EQ(canvas.pixel(4, 17), kRed);    // bottom band
+  EXPECT_EQ(canvas.pixel(2, 14), kRed);    // left band
+  EXPECT_EQ(canvas.pixel(7, 14), kRed);    // right band
+  EXPECT_EQ(canvas.pixel(4, 14), kWhite);  // inside
+  EXPECT_EQ(canvas.pixel(3, 13), kWhite);  // one pixel wide
+  EXPECT_EQ(canvas.pixel(1, 14), kWhite);  // outside
+  EXPECT_EQ(canvas.pixel(8, 14), kWhite);
+  EXPECT_EQ(canvas.pixel(4, 11), kWhite);
+  EXPECT_EQ(canvas.pixel(4, 18), kWhite);
 }
 
 // Property: fill_polygon paints exactly the pixels whose centres geometry.hpp's contains() puts
@@ -144,11 +148,18 @@ TEST(Canvas, OverlayCellsBlendsEachCellOverItsBlock) {
 TEST(Canvas, LinesAndArrowsPaintAlongTheirPath) {
   Canvas canvas(OccupancyGrid(20, 20, 1.0, {0.0, 0.0}), 1);
   canvas.arrow({2.0, 10.5}, {18.0, 10.5}, with_alpha(kRed), 1, 6);
-  EXPECT_EQ(canvas.pixel(8, 9), kRed);  // on the shaft: y = 10.5 is pixel row 9's centre
+  // On the shaft (y = 10.5 is pixel row 9's centre): antialiased, so nearly full red.
+  const Rgb shaft = canvas.pixel(8, 9);
+  EXPECT_EQ(shaft.r, 255);
+  EXPECT_LT(shaft.g, 40);
+  EXPECT_EQ(canvas.pixel(8, 7), kWhite);
   EXPECT_EQ(canvas.pixel(8, 3), kWhite);
-  const Rgb head = canvas.pixel(16, 8);  // inside the head, off the shaft
+  // The head spans x 12..18 with a half-width of 0.45 * 6 = 2.7 px at its base: at x = 13.5 it
+  // is 2.25 px wide each side, so row 8 (1 px off the axis) is inside, row 5 is not.
+  const Rgb head = canvas.pixel(13, 8);
   EXPECT_GT(head.r, 200);
   EXPECT_LT(head.g, 128);
+  EXPECT_EQ(canvas.pixel(13, 5), kWhite);
 }
 
 TEST(Canvas, NonFiniteOrHugeCoordinatesDrawNothingAndDoNotCrash) {
@@ -194,7 +205,7 @@ TEST(Canvas, HersheyTextReplacesWhatTheFontCannotDraw) {
 
 TEST(Canvas, RefusesAbsurdSizes) {
   EXPECT_THROW(Canvas(small_grid(), 0), Error);
-  EXPECT_THROW(Canvas(OccupancyGrid(20000, 20000, 0.05, {0.0, 0.0}), 1), Error);
+  EXPECT_THROW(Canvas(OccupancyGrid(1000, 1000, 0.05, {0.0, 0.0}), 16), Error);  // 256 Mpx
   EXPECT_THROW(Canvas(OccupancyGrid(), 1), Error);
   EXPECT_THROW((void)Canvas(small_grid(), 1).pixel(4, 0), Error);
 }

@@ -56,7 +56,8 @@ TEST(DemoOfficeMap, YamlAgreesWithTheMapFile) {
 }
 
 TEST(DemoOfficeMap, FloorPlanIsTheSameTurnedBy180Degrees) {
-  const OccupancyGrid& g = demo_map().levels[0].floor_plan.grid;
+  const SemanticMap map = demo_map();
+  const OccupancyGrid& g = map.levels[0].floor_plan.grid;
   for (int row = 0; row < g.height_px(); ++row) {
     for (int col = 0; col < g.width_px(); ++col) {
       ASSERT_EQ(g.value(col, row), g.value(g.width_px() - 1 - col, g.height_px() - 1 - row))
@@ -66,7 +67,8 @@ TEST(DemoOfficeMap, FloorPlanIsTheSameTurnedBy180Degrees) {
 }
 
 TEST(DemoOfficeMap, RoomsOffTheCorridorAreCongruent4By5Metres) {
-  for (const Room& r : demo_map().levels[0].rooms) {
+  const SemanticMap map = demo_map();
+  for (const Room& r : map.levels[0].rooms) {
     if (r.category == "corridor") continue;
     const Rect box = bounding_box(r.region);
     EXPECT_EQ(r.region.size(), 4u) << r.name;
@@ -89,8 +91,8 @@ TEST(DemoOfficeMap, EveryRoomHasADifferentSetOfStableClasses) {
     const auto a = class_set(level.rooms[i]);
     EXPECT_FALSE(a.empty()) << level.rooms[i].name;
     for (size_t j = i + 1; j < level.rooms.size(); ++j) {
-      EXPECT_NE(a, class_set(level.rooms[j])) << level.rooms[i].name << " and " << level.rooms[j].name
-                                              << " have the same stable classes";
+      EXPECT_NE(a, class_set(level.rooms[j]))
+          << level.rooms[i].name << " and " << level.rooms[j].name << " have the same stable classes";
     }
   }
 }

@@ -74,7 +74,7 @@ TEST(RenderMap, ScaleBarIsTheRoundLengthAtTheMapsPixelsPerMetre) {
   const SemanticMap map = tiny_map();
   RenderOptions o = bare();
   o.scale_bar = true;
-  // 0.5 m/px at scale 2 = 4 px/m; the bar may be up to max(40, 16 / 4) = 40 px: 10 m = 40 px.
+  // 0.5 m/px at scale 2 = 4 px/m; the bar may be up to max(40, 16 / 3) = 40 px: 10 m = 40 px.
   cv::Mat image = render_map(map, map.levels[0], o);
   // The bar's rows: below the map (y 10..21), 10 px padding, 5 px ticks, then 5 bar rows: 37..41.
   EXPECT_EQ(longest_black_run(image, 39), 40);

@@ -1,4 +1,5 @@
 #include "core/localization/pose_estimate.hpp"
+#include "core/localization/random.hpp"
 
 #include <gtest/gtest.h>
 

@@ -30,14 +30,14 @@ std::vector<LogRecord> simulate(const std::vector<Point2>& waypoints, double sta
   return out;
 }
 
-struct Run {
+struct Replay {
   std::vector<std::pair<double, Pose2>> estimates;
   std::map<double, Pose2> truth;
   const Localizer* localizer = nullptr;
 };
 
-Run run(Localizer& loc, const std::vector<LogRecord>& records) {
-  Run r;
+Replay run(Localizer& loc, const std::vector<LogRecord>& records) {
+  Replay r;
   r.localizer = &loc;
   loc.on_update = [&](const FilterUpdate& u) { r.estimates.emplace_back(u.t_s, loc.estimate().pose); };
   for (const LogRecord& rec : records) {
@@ -48,13 +48,13 @@ Run run(Localizer& loc, const std::vector<LogRecord>& records) {
   return r;
 }
 
-double position_error(const Run& r, size_t i) {
+double position_error(const Replay& r, size_t i) {
   const auto& [t, p] = r.estimates[i];
   const Pose2& gt = r.truth.lower_bound(t - 1e-9)->second;
   return std::hypot(p.x_m - gt.x_m, p.y_m - gt.y_m);
 }
 
-double yaw_error(const Run& r, size_t i) {
+double yaw_error(const Replay& r, size_t i) {
   const auto& [t, p] = r.estimates[i];
   return std::abs(wrap_angle(p.yaw_rad - r.truth.lower_bound(t - 1e-9)->second.yaw_rad));
 }
@@ -75,7 +75,7 @@ TEST(Localizer, TrackingFromTheTruthStaysClose) {
   LocalizerConfig c = config(Method::kMcl, 2000);
   c.initial_pose = InitialPose{{1.0, 1.0, 0.0}, {0.1, 0.1, 0.05}};
   Localizer loc(world().map, 0, world().rig, c);
-  const Run r = run(loc, records);
+  const Replay r = run(loc, records);
   ASSERT_GT(r.estimates.size(), 50U);
   for (size_t i = 0; i < r.estimates.size(); ++i) {
     ASSERT_LT(position_error(r, i), 0.2) << "t = " << r.estimates[i].first;
@@ -89,7 +89,7 @@ TEST(Localizer, SemanticCuesTellIdenticalRoomsApart) {
   // Start in office B facing its desk: the floor plan alone cannot say A or B.
   const auto records = simulate({{6.0, 4.0}, {6.0, 5.5}, {5.0, 5.5}, {5.0, 3.5}}, kPi / 2);
   Localizer loc(world().map, 0, world().rig, config(Method::kSmcl, 5000), &world().visibility);
-  const Run r = run(loc, records);
+  const Replay r = run(loc, records);
   ASSERT_FALSE(r.estimates.empty());
   EXPECT_LT(position_error(r, r.estimates.size() - 1), 0.3);
   EXPECT_LT(yaw_error(r, r.estimates.size() - 1), 0.2);
@@ -98,7 +98,7 @@ TEST(Localizer, SemanticCuesTellIdenticalRoomsApart) {
 
 TEST(Localizer, SameOutputOnAnyThreadCount) {
   const auto records = simulate({{6.0, 4.0}, {6.0, 5.5}, {5.0, 5.5}}, kPi / 2);
-  std::vector<Run> runs;
+  std::vector<Replay> runs;
   std::vector<ParticleSet> finals;
   for (int threads : {1, 2, 3}) {
     LocalizerConfig c = config(Method::kSmcl, 3000);  // 3 blocks of particles, unevenly shared
@@ -214,7 +214,7 @@ TEST(Localizer, KidnappedRobotRecovers) {
   LocalizerConfig c = config(Method::kSmcl, 3000);
   c.initial_pose = InitialPose{{10.0, 1.0, 0.0}, {0.1, 0.1, 0.05}};
   Localizer loc(world().map, 0, world().rig, c, &world().visibility);
-  const Run r = run(loc, records);
+  const Replay r = run(loc, records);
   EXPECT_GT(loc.stats().injected_particles, 0U);
   EXPECT_LT(position_error(r, r.estimates.size() - 1), 0.3);
 }

@@ -97,7 +97,7 @@ class TestPanels : public QObject {
   }
 
   void paletteHidesAndShowsClasses() {
-    const QPointF table = to_scene({1.5, 2.0});
+    const QPointF table = to_scene(Point2{1.5, 2.0});
     QCOMPARE(window_->scene()->object_at(table), 2);
     window_->palette()->set_all_visible(false);
     QCOMPARE(window_->scene()->object_at(table), -1);  // hidden objects are not clicked either
@@ -105,7 +105,7 @@ class TestPanels : public QObject {
     QCOMPARE(window_->scene()->object_at(table), 2);
     window_->scene()->set_class_visible("table", false);
     QCOMPARE(window_->scene()->object_at(table), -1);
-    QCOMPARE(window_->scene()->object_at(to_scene({3.0, 2.0})), 1);  // the door stays
+    QCOMPARE(window_->scene()->object_at(to_scene(Point2{3.0, 2.0})), 1);  // the door stays
   }
 
   void statusBarShowsWorldCellAndRoomUnderTheCursor() {
