@@ -4,5 +4,7 @@ foreach(src ${FLOORCUE_BENCHMARKS})
   get_filename_component(name "${src}" NAME_WE)
   add_executable(${name} "${src}")
   target_link_libraries(${name} PRIVATE floorcue_core)
+  # Default place of the real data set: ../shared/data beside the checkout.
+  target_compile_definitions(${name} PRIVATE FLOORCUE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
   floorcue_set_warnings(${name})
 endforeach()

@@ -124,7 +124,7 @@ void bench_query(const SemanticMap& map, const VisibilityMap& vis) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::filesystem::path jmap = std::filesystem::path(__FILE__).parent_path() / "../../../shared/data/hsmcl-jmap";
+  std::filesystem::path jmap = std::filesystem::path(FLOORCUE_SHARED_DATA_DIR) / "hsmcl-jmap";
   bool big = true;
   int threads = 2;
   for (int i = 1; i < argc; ++i) {
