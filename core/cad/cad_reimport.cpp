@@ -130,12 +130,15 @@ void merge_rooms(const Level& old_level, const CadSourceRecord& old_record, int 
   for (const CadImportedRoom& r : old_record.rooms) imported_name[r.id] = r.name;
   const std::map<int, int> match = match_rooms(level, old_level);
   std::set<int> matched_old;
+  std::vector<CadImportedRoom> record;  // the drawing's names, not the user's (see cad_source.hpp)
   for (size_t i = 0; i < level.rooms.size(); ++i) {
     Room& room = level.rooms[i];
+    const std::string drawn_name = room.name;
     const auto m = match.find(static_cast<int>(i));
     if (m == match.end()) {
       room.id = next_id++;
       ++report.rooms_added;
+      record.push_back({room.id, drawn_name});
       continue;
     }
     const Room& old = old_level.rooms[static_cast<size_t>(m->second)];
@@ -146,9 +149,9 @@ void merge_rooms(const Level& old_level, const CadSourceRecord& old_record, int 
     const auto n = imported_name.find(old.id);
     const bool renamed_by_user = n == imported_name.end() || n->second != old.name;
     if (renamed_by_user) room.name = old.name;
+    record.push_back({room.id, drawn_name});
   }
-  fresh.source.rooms.clear();
-  for (const Room& room : level.rooms) fresh.source.rooms.push_back({room.id, room.name});
+  fresh.source.rooms = std::move(record);
   for (size_t k = 0; k < old_level.rooms.size(); ++k) {
     if (matched_old.count(static_cast<int>(k))) continue;
     const Room& old = old_level.rooms[k];

@@ -58,7 +58,8 @@ cv::Mat free_without_islands(const cv::Mat& free, double max_island_cells) {
     const int w = stats.at<int>(l, cv::CC_STAT_WIDTH);
     const int h = stats.at<int>(l, cv::CC_STAT_HEIGHT);
     const bool touches_border = x == 0 || y == 0 || x + w == free.cols || y + h == free.rows;
-    island[static_cast<size_t>(l)] = !touches_border && stats.at<int>(l, cv::CC_STAT_AREA) <= max_island_cells;
+    island[static_cast<size_t>(l)] =
+        !touches_border && stats.at<int>(l, cv::CC_STAT_AREA) <= max_island_cells;
   }
   cv::Mat out = free.clone();
   for (int i = 0; i < free.rows * free.cols; ++i) {
@@ -67,12 +68,16 @@ cv::Mat free_without_islands(const cv::Mat& free, double max_island_cells) {
   return out;
 }
 
-// Seeds: 4-connected areas with clearance above `threshold_px`, then one seed for every free
-// area that holds none. Labels 1..N in row-major order of the first cell.
-cv::Mat seed_labels(const cv::Mat& free, const cv::Mat& clearance, double threshold_px) {
-  const cv::Mat open = (clearance > threshold_px) & free;
+// Seeds: 4-connected areas with clearance above `threshold_px`, connected across islands
+// (`passable` = free plus islands) and then cut back to the free cells, so the inside of a
+// small free-standing wall (a cup-shaped niche) stays part of the room around it; then one
+// seed for every free area that holds none. Labels 1..N in row-major order of the first cell.
+cv::Mat seed_labels(const cv::Mat& free, const cv::Mat& passable, const cv::Mat& clearance,
+                    double threshold_px) {
+  const cv::Mat open = (clearance > threshold_px) & passable;
   cv::Mat seeds;
   int next = cv::connectedComponents(open, seeds, 4, CV_32S);
+  seeds.setTo(0, free == 0);
   cv::Mat areas;
   const int n_areas = cv::connectedComponents(free, areas, 4, CV_32S);
   std::vector<bool> seeded(static_cast<size_t>(n_areas), false);
@@ -165,10 +170,11 @@ RoomSegmentation segment_rooms(const OccupancyGrid& grid, const RoomSegmentation
   const cv::Mat free = free_cells(grid);
   // Islands up to a door-wide square (a pillar, a cabinet) do not split rooms.
   const double door_px = config.door_width_m / res;
-  const cv::Mat clearance = clearance_px(free_without_islands(free, door_px * door_px));
+  const cv::Mat passable = free_without_islands(free, door_px * door_px);
+  const cv::Mat clearance = clearance_px(passable);
   // An opening of n free cells has clearance at most floor((n + 1) / 2) px in its middle, so
   // a threshold of (n_door + 1) / 2 closes every opening of up to n_door = width / res cells.
-  cv::Mat seeds = seed_labels(free, clearance, (config.door_width_m / res + 1.0) / 2.0);
+  cv::Mat seeds = seed_labels(free, passable, clearance, (config.door_width_m / res + 1.0) / 2.0);
   double max_label = 0.0;
   cv::minMaxLoc(seeds, nullptr, &max_label);
   cv::Mat grown = seeds.clone();

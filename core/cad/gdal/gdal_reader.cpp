@@ -1,7 +1,10 @@
 #include "core/cad/gdal/gdal_reader.hpp"
 
+#include <cpl_minixml.h>
+
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 
 #include "core/cad/gdal/gdal_support.hpp"
@@ -66,11 +69,54 @@ CadDrawing read_dwg(const std::filesystem::path& path) {
   return drawing;
 }
 
+// Whether GDAL's Cloudmade path reader (OGRSVGParseD) ends the path data `d` at a closepath:
+// it stops at the first Z, or at an M after the first coordinates (where it ignores the rest).
+bool svg_path_data_closes(const char* d) {
+  bool seen_number = false;
+  for (const char* c = d; *c != '\0'; ++c) {
+    if (*c == 'z' || *c == 'Z') return true;
+    if ((*c == 'M' || *c == 'm') && seen_number) return false;
+    if (*c >= '0' && *c <= '9') seen_number = true;
+  }
+  return false;
+}
+
+// For every <path class="line" d="..."> of the file in document order (the order, and so the
+// FIDs, of the SVG driver's "lines" layer): whether its path data is closed with Z. GDAL reads
+// such a path as an open line string (closeRings() does nothing on one), which would leave a
+// room's outline open on its last side. Empty when the file is no XML that GDAL's parser reads.
+std::vector<bool> svg_closed_lines(const std::filesystem::path& path) {
+  ErrorCapture quiet;  // a parse failure only means no closepaths are known
+  const CPLXMLTreeCloser root(CPLParseXMLFile(path.string().c_str()));
+  std::vector<bool> closed;
+  const auto walk = [&closed](const auto& self, const CPLXMLNode* node) -> void {
+    for (; node != nullptr; node = node->psNext) {
+      if (node->eType != CXT_Element) continue;
+      if (std::strcmp(node->pszValue, "path") == 0) {
+        const char* cls = nullptr;
+        const char* d = nullptr;
+        for (const CPLXMLNode* a = node->psChild; a != nullptr; a = a->psNext) {
+          if (a->eType != CXT_Attribute || a->psChild == nullptr) continue;
+          if (std::strcmp(a->pszValue, "class") == 0) cls = a->psChild->pszValue;
+          if (std::strcmp(a->pszValue, "d") == 0) d = a->psChild->pszValue;
+        }
+        if (cls != nullptr && d != nullptr && std::strcmp(cls, "line") == 0) {
+          closed.push_back(svg_path_data_closes(d));
+        }
+      }
+      self(self, node->psChild);
+    }
+  };
+  walk(walk, root.get());
+  return closed;
+}
+
 // SVG through the SVG driver: layers "points", "lines", "polygons"; attributes are the <cm:...>
 // child elements. The drawing layer is the attribute "layer", the label text "text" (or "name"),
-// the stroke width "width", in drawing units.
+// the stroke width "width", in drawing units. Lines whose path data ends in Z are closed here.
 CadDrawing read_svg(const std::filesystem::path& path) {
   DatasetPtr ds = open_vector(path, "SVG", "SVG drawing");
+  const std::vector<bool> closed_lines = svg_closed_lines(path);
   CadDrawing drawing;
   drawing.path = path;
   drawing.format = "SVG";
@@ -90,6 +136,13 @@ CadDrawing read_svg(const std::filesystem::path& path) {
       const std::string width = string_field(*f, "width");
       if (!width.empty()) e.width = std::atof(width.c_str());
       add_geometry(f->GetGeometryRef(), e);
+      const GIntBig fid = f->GetFID();
+      if (kind == "lines" && fid >= 0 && static_cast<size_t>(fid) < closed_lines.size() &&
+          closed_lines[static_cast<size_t>(fid)]) {
+        for (CadPath& p : e.paths) {
+          if (p.size() > 2 && p.front() != p.back()) p.push_back(p.front());
+        }
+      }
       count(drawing, e);
       drawing.entities.push_back(std::move(e));
     }

@@ -53,9 +53,15 @@ TEST(CadReader, SvgPlanIsReadWithLayersWidthsAndLabels) {
   EXPECT_EQ(at(g, 4.65, -1.65), CellState::kOccupied);
   EXPECT_EQ(at(g, 4.85, -1.65), CellState::kFree);
   EXPECT_EQ(at(g, 1.5, -3.0), CellState::kFree);
-  // One room (the wall at x 3 has an opening and no door), named from the point's text.
-  ASSERT_EQ(level.rooms.size(), 1u);
+  // The outline's path ends in Z, which GDAL drops from a line: closed, it keeps the outside out.
+  EXPECT_EQ(at(g, 0.0, -2.0), CellState::kOccupied);
+  EXPECT_EQ(at(g, 0.15, -2.0), CellState::kFree);
+  // Two rooms: the 1.0 m opening in the wall at x 3 has no door, but is narrower than the door
+  // width (1.7 m), so it separates rooms as in an image map (docs/cad-import.md, "Rooms"). The
+  // left one is named from the point's text.
+  ASSERT_EQ(level.rooms.size(), 2u);
   EXPECT_EQ(level.rooms[0].name, "Lab");
+  EXPECT_EQ(level.rooms[1].name, "");
   EXPECT_TRUE(level.objects.empty());
 }
 
