@@ -61,6 +61,11 @@ void MapDocument::save(const std::filesystem::path& path) {
   mark_saved(path, fingerprint_bytes(path, to_canonical_text(map_)));
 }
 
+MapDocument::~MapDocument() {
+  blockSignals(true);
+  undo_stack_.disconnect(this);
+}
+
 Level& MapDocument::level_mut(int index) {
   if (index < 0 || index >= static_cast<int>(map_.levels.size())) {
     throw Error("no level " + std::to_string(index));

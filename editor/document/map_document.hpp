@@ -24,6 +24,9 @@ class MapDocument : public QObject {
 
  public:
   explicit MapDocument(SemanticMap map, QObject* parent = nullptr);
+  // Says nothing while it goes: QUndoStack's destructor emits cleanChanged, which must not
+  // reach listeners that are being destroyed themselves (the main window, on exit).
+  ~MapDocument() override;
 
   [[nodiscard]] const SemanticMap& map() const { return map_; }
   [[nodiscard]] int level_index() const { return level_index_; }
