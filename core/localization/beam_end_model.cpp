@@ -8,11 +8,10 @@ namespace floorcue {
 
 namespace {
 
-// floor() for the cell index of a coordinate; exact for |x| < 2^23.
-inline int floor_to_int(float x) {
-  const int i = static_cast<int>(x);
-  return i - static_cast<int>(x < static_cast<float>(i));
-}
+// Cell index of a coordinate given in cells plus one: floor(x) for x >= -1, and some negative
+// number for x < -1, so it is negative exactly when x is. One truncation, no compare (the
+// reweight loop adds the one to the particle's position once).
+inline int cell_of_shifted(float x_plus_one) { return static_cast<int>(x_plus_one) - 1; }
 
 }  // namespace
 
@@ -34,7 +33,8 @@ BeamEndModel::BeamEndModel(const OccupancyGrid& grid, BeamEndConfig config)
   cost_.resize(w * static_cast<size_t>(height_) + 1);
   for (int row = 0; row < height_; ++row) {
     const auto bottom_row = static_cast<size_t>(height_ - 1 - row);
-    for (int col = 0; col < width_; ++col) cost_[bottom_row * w + static_cast<size_t>(col)] = cost_of(edt_.distance_m(col, row));
+    for (int col = 0; col < width_; ++col)
+      cost_[bottom_row * w + static_cast<size_t>(col)] = cost_of(edt_.distance_m(col, row));
   }
   cost_.back() = cost_of(config_.r_max_m);
 }
@@ -43,8 +43,9 @@ double BeamEndModel::beam_likelihood(double x_m, double y_m) const {
   const int col = static_cast<int>(std::floor((x_m - origin_x_m_) * cells_per_m_));
   const int row = static_cast<int>(std::floor((y_m - origin_y_m_) * cells_per_m_));
   const bool inside = col >= 0 && row >= 0 && col < width_ && row < height_;
-  const size_t idx = inside ? static_cast<size_t>(row) * static_cast<size_t>(width_) + static_cast<size_t>(col)
-                            : cost_.size() - 1;
+  const size_t idx = inside
+                         ? static_cast<size_t>(row) * static_cast<size_t>(width_) + static_cast<size_t>(col)
+                         : cost_.size() - 1;
   return norm_ * std::exp(-static_cast<double>(cost_[idx]));
 }
 
@@ -76,12 +77,12 @@ void BeamEndModel::reweight(ParticleSet& particles, size_t begin, size_t end, co
   for (size_t i = begin; i < end; ++i) {
     const auto c = static_cast<float>(std::cos(particles.yaw_rad[i]));
     const auto s = static_cast<float>(std::sin(particles.yaw_rad[i]));
-    const auto gx = static_cast<float>((particles.x_m[i] - origin_x_m_) * cells_per_m_);
-    const auto gy = static_cast<float>((particles.y_m[i] - origin_y_m_) * cells_per_m_);
+    const auto gx = static_cast<float>((particles.x_m[i] - origin_x_m_) * cells_per_m_ + 1.0);
+    const auto gy = static_cast<float>((particles.y_m[i] - origin_y_m_) * cells_per_m_ + 1.0);
     float sum = 0.0F;
     for (size_t k = 0; k < k_beams; ++k) {
-      const auto col = static_cast<unsigned>(floor_to_int(gx + c * bx[k] - s * by[k]));
-      const auto row = static_cast<unsigned>(floor_to_int(gy + s * bx[k] + c * by[k]));
+      const auto col = static_cast<unsigned>(cell_of_shifted(gx + c * bx[k] - s * by[k]));
+      const auto row = static_cast<unsigned>(cell_of_shifted(gy + s * bx[k] + c * by[k]));
       // Negative indices wrap to huge unsigned values, so one comparison per axis suffices.
       const unsigned idx = (col < w && row < h) ? row * w + col : outside;
       sum += cost[idx];

@@ -16,9 +16,9 @@ SemanticModel::SemanticModel(const BearingMasks& masks, const OccupancyGrid& gri
       origin_y_m_(grid.origin_m().y()),
       cells_per_m_(1.0 / grid.resolution_m_per_px()) {
   if (masks.width_px() != width_ || masks.height_px() != height_) {
-    throw Error("the visibility map (" + std::to_string(masks.width_px()) + " x " + std::to_string(masks.height_px()) +
-                " cells) does not match the floor plan (" + std::to_string(width_) + " x " + std::to_string(height_) +
-                ")");
+    throw Error("the visibility map (" + std::to_string(masks.width_px()) + " x " +
+                std::to_string(masks.height_px()) + " cells) does not match the floor plan (" +
+                std::to_string(width_) + " x " + std::to_string(height_) + ")");
   }
 }
 
@@ -44,27 +44,35 @@ void SemanticModel::reweight(ParticleSet& particles, size_t begin, size_t end,
                              const std::vector<SemanticCue>& cues) const {
   const size_t k_cues = cues.size();
   if (k_cues == 0) return;
-  std::vector<double> cb(k_cues);
-  std::vector<double> sb(k_cues);
-  for (size_t k = 0; k < k_cues; ++k) {
-    cb[k] = std::cos(cues[k].bearing_rad);
-    sb[k] = std::sin(cues[k].bearing_rad);
-  }
   const double bins = masks_.bins();
   const double bins_per_rad = masks_.bins_per_rad();
   const double penalty = config_.not_visible_distance;
   const double inv_k = 1.0 / static_cast<double>(k_cues);
+  // The masks of a particle's cell are a likely cache miss (the map is megabytes, particles
+  // are scattered): ask for the cell a few particles ahead while this one is computed.
+  constexpr size_t kAhead = 8;
+  const auto cell_index = [&](size_t i) -> long {
+    const int col = static_cast<int>(std::floor((particles.x_m[i] - origin_x_m_) * cells_per_m_));
+    const int row =
+        height_ - 1 - static_cast<int>(std::floor((particles.y_m[i] - origin_y_m_) * cells_per_m_));
+    if (col < 0 || row < 0 || col >= width_ || row >= height_) return -1;
+    return static_cast<long>(row) * width_ + col;
+  };
   for (size_t i = begin; i < end; ++i) {
+    if (i + kAhead < end) {
+      const long ahead = cell_index(i + kAhead);
+      if (ahead >= 0) __builtin_prefetch(masks_.cell(static_cast<size_t>(ahead)));
+    }
     const double yaw = particles.yaw_rad[i];
     const int col = static_cast<int>(std::floor((particles.x_m[i] - origin_x_m_) * cells_per_m_));
-    const int row = height_ - 1 - static_cast<int>(std::floor((particles.y_m[i] - origin_y_m_) * cells_per_m_));
+    const int row =
+        height_ - 1 - static_cast<int>(std::floor((particles.y_m[i] - origin_y_m_) * cells_per_m_));
     double sum_d = 0.0;
     if (col < 0 || row < 0 || col >= width_ || row >= height_) {
       sum_d = penalty * static_cast<double>(k_cues);
     } else {
-      const uint64_t* cell = masks_.cell(static_cast<size_t>(row) * static_cast<size_t>(width_) + static_cast<size_t>(col));
-      const double cy = std::cos(yaw);
-      const double sy = std::sin(yaw);
+      const uint64_t* cell =
+          masks_.cell(static_cast<size_t>(row) * static_cast<size_t>(width_) + static_cast<size_t>(col));
       for (size_t k = 0; k < k_cues; ++k) {
         const uint64_t mask = cell[cues[k].class_index];
         if (mask == 0) {
@@ -75,9 +83,8 @@ void SemanticModel::reweight(ParticleSet& particles, size_t begin, size_t end,
         double t = (yaw + cues[k].bearing_rad) * bins_per_rad;
         if (t < 0.0) t += bins;
         if (t >= bins) t -= bins;
-        const double cos_w = cy * cb[k] - sy * sb[k];  // cos(theta + b^)
-        const double sin_w = sy * cb[k] + cy * sb[k];
-        sum_d += 1.0 - static_cast<double>(masks_.best_cosine_at(mask, t, cos_w, sin_w));  // Eq. (4)
+        if (!(t >= 0.0 && t < bins)) t = 0.0;                                // rounding up to exactly `bins`
+        sum_d += 1.0 - static_cast<double>(masks_.best_cosine_at(mask, t));  // Eq. (4)
       }
     }
     particles.weight[i] *= std::exp(-sum_d * inv_k);  // Eq. (5) and (6)
