@@ -1,7 +1,7 @@
 #include "core/map/semantic_map.hpp"
 
 #include <algorithm>
-#include <functional>
+#include <cstdint>
 
 namespace floorcue {
 
@@ -115,7 +115,9 @@ ObjectClass default_class_for(const std::string& name) {
   for (const PaperClass& p : kPaperClasses) {
     if (key == p.name) return from_paper(p, name);
   }
-  const size_t h = std::hash<std::string>{}(name);
+  // FNV-1a, not std::hash: the colour of a class must not depend on the standard library.
+  uint64_t h = 14695981039346656037ULL;
+  for (const char c : name) h = (h ^ static_cast<uint8_t>(c)) * 1099511628211ULL;
   const Rgb color{static_cast<uint8_t>(40 + h % 180), static_cast<uint8_t>(40 + (h / 180) % 180),
                   static_cast<uint8_t>(40 + (h / 32400) % 180)};
   return {name, color, std::nullopt, false};
