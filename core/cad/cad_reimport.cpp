@@ -18,8 +18,10 @@ constexpr const char* kRule = "CAD";
 constexpr double kRectTolerance_m = 1e-6;
 
 bool same_rect(const Rect& a, const Rect& b) {
-  return std::abs(a.x_min_m - b.x_min_m) < kRectTolerance_m && std::abs(a.y_min_m - b.y_min_m) < kRectTolerance_m &&
-         std::abs(a.x_max_m - b.x_max_m) < kRectTolerance_m && std::abs(a.y_max_m - b.y_max_m) < kRectTolerance_m;
+  return std::abs(a.x_min_m - b.x_min_m) < kRectTolerance_m &&
+         std::abs(a.y_min_m - b.y_min_m) < kRectTolerance_m &&
+         std::abs(a.x_max_m - b.x_max_m) < kRectTolerance_m &&
+         std::abs(a.y_max_m - b.y_max_m) < kRectTolerance_m;
 }
 
 Diagnostic note(std::string message) {
@@ -38,8 +40,8 @@ size_t level_index(const SemanticMap& map, const std::string& id) {
 }
 
 // Objects: the user's stay, imported ones follow the drawing (see the header).
-void merge_objects(const Level& old_level, const CadSourceRecord& old_record, int next_id, CadImportResult& fresh,
-                   CadReimportReport& report) {
+void merge_objects(const Level& old_level, const CadSourceRecord& old_record, int next_id,
+                   CadImportResult& fresh, CadReimportReport& report) {
   std::map<int, const CadImportedObject*> imported;
   for (const CadImportedObject& o : old_record.objects) imported[o.id] = &o;
   std::vector<Object> objects;
@@ -78,8 +80,8 @@ void merge_objects(const Level& old_level, const CadSourceRecord& old_record, in
     record.push_back({id, f.source, f.class_name, f.rect});
   }
   report.objects_removed = static_cast<int>(reuse.size());
-  for (const auto& [source, id] : reuse) fresh.warnings.push_back(note("object #" + std::to_string(id) +
-                                                                       " is gone from the drawing; removed"));
+  for (const auto& [source, id] : reuse)
+    fresh.warnings.push_back(note("object #" + std::to_string(id) + " is gone from the drawing; removed"));
   fresh.map.levels.front().objects = std::move(objects);
   fresh.source.objects = std::move(record);
 }
@@ -123,8 +125,8 @@ std::map<int, int> match_rooms(const Level& fresh, const Level& old) {
 }
 
 // Rooms: new regions, old ids, categories and user-given names (see the header).
-void merge_rooms(const Level& old_level, const CadSourceRecord& old_record, int next_id, CadImportResult& fresh,
-                 CadReimportReport& report) {
+void merge_rooms(const Level& old_level, const CadSourceRecord& old_record, int next_id,
+                 CadImportResult& fresh, CadReimportReport& report) {
   Level& level = fresh.map.levels.front();
   std::map<int, std::string> imported_name;
   for (const CadImportedRoom& r : old_record.rooms) imported_name[r.id] = r.name;

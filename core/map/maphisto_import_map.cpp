@@ -327,9 +327,9 @@ void assign_room_regions(ConfigReader& r, const cv::Mat& labels, const Occupancy
       r.warn("/rooms/" + std::to_string(index),
              "the roomseg region of this room (value " + std::to_string(lp.label) + ") has " +
                  count_of(lp.piece_count, "piece") + " and " + count_of(lp.hole_count, "hole") +
-                 "; its region is the outline of the largest piece (" +
-                 std::to_string(lp.dropped_pixels) + " pixels of other pieces dropped, " +
-                 std::to_string(lp.hole_pixels) + " hole pixels filled)",
+                 "; its region is the outline of the largest piece (" + std::to_string(lp.dropped_pixels) +
+                 " pixels of other pieces dropped, " + std::to_string(lp.hole_pixels) +
+                 " hole pixels filled)",
              room.id);
     }
   }

@@ -104,8 +104,9 @@ void time_lint(const char* what, const SemanticMap& map, const floorcue::LintInp
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::filesystem::path jmap = argc > 1 ? std::filesystem::path(argv[1])
-                                                : std::filesystem::path(FLOORCUE_SHARED_DATA_DIR) / "hsmcl-jmap";
+  const std::filesystem::path jmap = argc > 1
+                                         ? std::filesystem::path(argv[1])
+                                         : std::filesystem::path(FLOORCUE_SHARED_DATA_DIR) / "hsmcl-jmap";
   try {
     if (std::filesystem::is_directory(jmap)) {
       const auto t0 = std::chrono::steady_clock::now();

@@ -50,7 +50,8 @@ struct BuildFigures {
   double peak_growth_mib = 0;
 };
 
-BuildFigures measure_build(const SemanticMap& map, const VisibilityConfig& config, int runs, VisibilityMap& out) {
+BuildFigures measure_build(const SemanticMap& map, const VisibilityConfig& config, int runs,
+                           VisibilityMap& out) {
   std::vector<double> times;
   BuildFigures f;
   for (int i = 0; i < runs; ++i) {
@@ -60,7 +61,8 @@ BuildFigures measure_build(const SemanticMap& map, const VisibilityConfig& confi
     const auto start = Clock::now();
     out = VisibilityMap::build(map, 0, config);
     times.push_back(seconds_since(start));
-    f.peak_growth_mib = std::max(f.peak_growth_mib, static_cast<double>(status_kb("VmHWM:") - before_kb) / 1024.0);
+    f.peak_growth_mib =
+        std::max(f.peak_growth_mib, static_cast<double>(status_kb("VmHWM:") - before_kb) / 1024.0);
   }
   std::sort(times.begin(), times.end());
   f.seconds = times[times.size() / 2];
@@ -69,8 +71,8 @@ BuildFigures measure_build(const SemanticMap& map, const VisibilityConfig& confi
 }
 
 void print_build(const char* what, const BuildFigures& f, const VisibilityMap& v) {
-  std::printf("%s: %d x %d cells, %d bins, %d modelled classes\n", what, v.width_px(), v.height_px(), v.bins(),
-              v.slots().slots());
+  std::printf("%s: %d x %d cells, %d bins, %d modelled classes\n", what, v.width_px(), v.height_px(),
+              v.bins(), v.slots().slots());
   std::printf("  full build: %.3f s (median), map holds %.2f MiB, peak RSS growth during build %.2f MiB\n",
               f.seconds, f.held_mib, f.peak_growth_mib);
 }
@@ -89,8 +91,9 @@ void bench_incremental(SemanticMap map, VisibilityMap vis, int threads) {
   }
   const bool equal = vis == VisibilityMap::build(map, 0, {.threads = threads});
   std::sort(times.begin(), times.end());
-  std::printf("  single-object edit (move 0.3 m), 20 edits: median %.1f ms, max %.1f ms; equals a full rebuild: %s\n",
-              times[times.size() / 2] * 1e3, times.back() * 1e3, equal ? "yes" : "NO");
+  std::printf(
+      "  single-object edit (move 0.3 m), 20 edits: median %.1f ms, max %.1f ms; equals a full rebuild: %s\n",
+      times[times.size() / 2] * 1e3, times.back() * 1e3, equal ? "yes" : "NO");
 }
 
 void bench_query(const SemanticMap& map, const VisibilityMap& vis) {
@@ -109,16 +112,19 @@ void bench_query(const SemanticMap& map, const VisibilityMap& vis) {
     const int col = static_cast<int>(rng() % static_cast<uint64_t>(g.width_px()));
     const int row = static_cast<int>(rng() % static_cast<uint64_t>(g.height_px()));
     if (!g.is_free(col, row)) continue;  // particles live in free space
-    queries.push_back({col, row, modelled[rng() % modelled.size()], std::uniform_real_distribution<double>(-4, 4)(rng)});
+    queries.push_back(
+        {col, row, modelled[rng() % modelled.size()], std::uniform_real_distribution<double>(-4, 4)(rng)});
   }
   double sink = 0;
   const int rounds = 20;
   const auto start = Clock::now();
   for (int r = 0; r < rounds; ++r) {
-    for (const Query& q : queries) sink += static_cast<double>(vis.best_cosine(q.col, q.row, q.cls, q.bearing));
+    for (const Query& q : queries)
+      sink += static_cast<double>(vis.best_cosine(q.col, q.row, q.cls, q.bearing));
   }
   const double ns = seconds_since(start) * 1e9 / (static_cast<double>(queries.size()) * rounds);
-  std::printf("  best_cosine query: %.1f ns (random free cell, class and bearing; checksum %.0f)\n", ns, sink);
+  std::printf("  best_cosine query: %.1f ns (random free cell, class and bearing; checksum %.0f)\n", ns,
+              sink);
 }
 
 }  // namespace

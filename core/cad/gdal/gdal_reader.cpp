@@ -18,12 +18,12 @@ namespace {
 
 CadEntityType type_from_cad_geometry(const std::string& name) {
   static const std::map<std::string, CadEntityType> kTypes = {
-      {"CADLine", CadEntityType::kLine},       {"CADLWPolyline", CadEntityType::kPolyline},
+      {"CADLine", CadEntityType::kLine},           {"CADLWPolyline", CadEntityType::kPolyline},
       {"CADPolyline3D", CadEntityType::kPolyline}, {"CADArc", CadEntityType::kArc},
-      {"CADCircle", CadEntityType::kCircle},   {"CADEllipse", CadEntityType::kEllipse},
-      {"CADSpline", CadEntityType::kSpline},   {"CADSolid", CadEntityType::kSolid},
-      {"CADFace3D", CadEntityType::kSolid},    {"CADText", CadEntityType::kText},
-      {"CADMText", CadEntityType::kMText},     {"CADPoint", CadEntityType::kPoint},
+      {"CADCircle", CadEntityType::kCircle},       {"CADEllipse", CadEntityType::kEllipse},
+      {"CADSpline", CadEntityType::kSpline},       {"CADSolid", CadEntityType::kSolid},
+      {"CADFace3D", CadEntityType::kSolid},        {"CADText", CadEntityType::kText},
+      {"CADMText", CadEntityType::kMText},         {"CADPoint", CadEntityType::kPoint},
   };
   const auto it = kTypes.find(name);
   return it == kTypes.end() ? CadEntityType::kOther : it->second;
@@ -57,7 +57,8 @@ CadDrawing read_dwg(const std::filesystem::path& path) {
       CadEntity e;
       e.layer = layer->GetName();
       e.type = type_from_cad_geometry(string_field(*f, "cadgeom_type"));
-      if (e.type == CadEntityType::kText || e.type == CadEntityType::kMText) e.text = string_field(*f, "text");
+      if (e.type == CadEntityType::kText || e.type == CadEntityType::kMText)
+        e.text = string_field(*f, "text");
       add_geometry(f->GetGeometryRef(), e);
       count(drawing, e);
       drawing.entities.push_back(std::move(e));
@@ -155,8 +156,9 @@ CadDrawing read_svg(const std::filesystem::path& path) {
 CadDrawing read_drawing(const std::filesystem::path& path, const std::string& format) {
   CadDrawing drawing = format == "DXF"   ? read_dxf(path)
                        : format == "DWG" ? read_dwg(path)
-                       : format == "SVG" ? read_svg(path)
-                                         : throw Error("unsupported drawing format " + format, {path.string()});
+                       : format == "SVG"
+                           ? read_svg(path)
+                           : throw Error("unsupported drawing format " + format, {path.string()});
   std::sort(drawing.layers.begin(), drawing.layers.end(),
             [](const CadLayerInfo& a, const CadLayerInfo& b) { return a.name < b.name; });
   return drawing;

@@ -23,7 +23,8 @@ TEST(CadCli, LayersListsRolesAndCountsAsTextAndJson) {
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("$INSUNITS 4"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("A-WALL-PATT"), std::string::npos) << text.out;
-  const auto json = run_floorcue("cad layers --json --wall-layers S-WALL " + q(cad_drawings_dir() / "office_mm.dxf"));
+  const auto json =
+      run_floorcue("cad layers --json --wall-layers S-WALL " + q(cad_drawings_dir() / "office_mm.dxf"));
   ASSERT_EQ(json.exit_code, 0) << json.err;
   const auto j = nlohmann::json::parse(json.out);
   EXPECT_EQ(j.at("format"), "DXF");
@@ -41,7 +42,8 @@ TEST(CadCli, ImportWritesTheMapAndItsFloorPlanAndRefusesToOverwrite) {
   FLOORCUE_REQUIRE_EZDXF_DRAWINGS();
   TempDir dir;
   const std::string args = "cad import " + q(cad_drawings_dir() / "office_mm.dxf") + " -o " +
-                           q(dir / "office.floorcue.json") + " --resolution 0.1 --preview " + q(dir / "preview.png");
+                           q(dir / "office.floorcue.json") + " --resolution 0.1 --preview " +
+                           q(dir / "preview.png");
   const auto r = run_floorcue(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("3 rooms (3 named"), std::string::npos) << r.err;

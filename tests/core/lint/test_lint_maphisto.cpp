@@ -52,7 +52,8 @@ TEST(LintMaphisto, RoomLabelWithNoRoomIsFC502) {
   DefectsFolder f;
   const auto found = findings_of(f.lint(), rule::kImportUnusedRoomLabel);
   ASSERT_EQ(found.size(), 1U);
-  EXPECT_NE(found[0].message.find("16 pixels of roomseg have value 7"), std::string::npos) << found[0].message;
+  EXPECT_NE(found[0].message.find("16 pixels of roomseg have value 7"), std::string::npos)
+      << found[0].message;
   EXPECT_EQ(found[0].where.pointer, "/roomSeg");
 
   const std::string roomseg = (f.dir() / "roomseg.png").string();
@@ -95,7 +96,7 @@ TEST(LintMaphisto, RoomFindingsPointAtTheRoomsEntryInFloorConfig) {
   ASSERT_EQ(found.size(), 1U);
   EXPECT_EQ(found[0].room_id, 5);
   EXPECT_EQ(found[0].where.pointer, "/rooms/2");  // "Store", the third entry
-  EXPECT_EQ(found[0].where.line, 40);  // its opening brace; "name": "Store" is line 41
+  EXPECT_EQ(found[0].where.line, 40);             // its opening brace; "name": "Store" is line 41
 }
 
 TEST(LintMaphisto, FolderThatCannotBeImportedIsOneFC500Error) {

@@ -136,9 +136,11 @@ TEST(Localizer, WeightsAccumulateBetweenResamplings) {
   std::vector<double> expected(before.size());
   double sum = 0.0;
   for (size_t i = 0; i < before.size(); ++i) {
-    const Eigen::Vector2i cell = world().map.levels[0].floor_plan.grid.world_to_cell({before.x_m[i], before.y_m[i]});
+    const Eigen::Vector2i cell =
+        world().map.levels[0].floor_plan.grid.world_to_cell({before.x_m[i], before.y_m[i]});
     const bool free = world().map.levels[0].floor_plan.grid.is_free(cell.x(), cell.y());
-    expected[i] = free ? model.likelihood(before.pose(i), {c1}) * model.likelihood(before.pose(i), {c2}) : 0.0;
+    expected[i] =
+        free ? model.likelihood(before.pose(i), {c1}) * model.likelihood(before.pose(i), {c2}) : 0.0;
     sum += expected[i];
   }
   for (size_t i = 0; i < before.size(); ++i) ASSERT_NEAR(loc.particles().weight[i], expected[i] / sum, 1e-12);
@@ -150,7 +152,8 @@ RoomClassifier classifier_for(const std::string& category) {
   for (const ObjectClass& oc : world().map.classes) c.classes.push_back(oc.name);
   c.categories = {"office", "kitchen", "reception"};
   RoomClassifier::Sample s;
-  s.category = static_cast<int>(std::find(c.categories.begin(), c.categories.end(), category) - c.categories.begin());
+  s.category =
+      static_cast<int>(std::find(c.categories.begin(), c.categories.end(), category) - c.categories.begin());
   s.counts.assign(c.classes.size(), 0.0F);
   s.counts[static_cast<size_t>(world().map.class_index("sink"))] = 1;
   c.samples = {s};
@@ -210,7 +213,8 @@ TEST(Localizer, MissingModelsAreErrors) {
 TEST(Localizer, KidnappedRobotRecovers) {
   // Tracking starts in the corridor, but the robot is in office B: augmented MCL injects
   // particles when the LiDAR likelihood drops, and the semantic cues pick the right room.
-  const auto records = simulate({{6.0, 4.0}, {6.0, 5.5}, {5.0, 5.5}, {5.0, 3.5}, {6.5, 3.5}, {6.5, 5.5}}, kPi / 2);
+  const auto records =
+      simulate({{6.0, 4.0}, {6.0, 5.5}, {5.0, 5.5}, {5.0, 3.5}, {6.5, 3.5}, {6.5, 5.5}}, kPi / 2);
   LocalizerConfig c = config(Method::kSmcl, 3000);
   c.initial_pose = InitialPose{{10.0, 1.0, 0.0}, {0.1, 0.1, 0.05}};
   Localizer loc(world().map, 0, world().rig, c, &world().visibility);
