@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 using test::run_floorcue;
 using test::TempDir;
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+using test::shell_quote;
 fs::path jmap() { return test::shared_data_dir() / "hsmcl-jmap"; }
 fs::path fixture() { return test::test_data_dir() / "maphisto" / "defects"; }
 
@@ -31,7 +31,7 @@ TEST(ImportMaphistoCmd, WritesANativeMapWithTheImageRelativeToIt) {
   TempDir tmp;
   const fs::path out = tmp / "sub" / "jmap.floorcue.json";
   fs::create_directories(out.parent_path());
-  const auto r = run_floorcue("import maphisto " + q(jmap()) + " -o " + q(out));
+  const auto r = run_floorcue("import maphisto " + shell_quote(jmap()) + " -o " + shell_quote(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("19 rooms, 133 objects, 14 classes, 4 categories (21 import warnings)"),
             std::string::npos)
@@ -56,8 +56,11 @@ TEST(ImportMaphistoCmd, InfoOnTheImportedJMapPrintsItsCounts) {
   FLOORCUE_REQUIRE_SHARED_DATA("hsmcl-jmap");
   TempDir tmp;
   const fs::path out = tmp / "jmap.floorcue.json";
-  ASSERT_EQ(run_floorcue("import maphisto " + q(jmap() / "floor.config") + " -o " + q(out)).exit_code, 0);
-  const auto r = run_floorcue("info " + q(out));
+  ASSERT_EQ(
+      run_floorcue("import maphisto " + shell_quote(jmap() / "floor.config") + " -o " + shell_quote(out))
+          .exit_code,
+      0);
+  const auto r = run_floorcue("info " + shell_quote(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;  // a native map: no import warnings
   for (const char* want :
@@ -66,7 +69,7 @@ TEST(ImportMaphistoCmd, InfoOnTheImportedJMapPrintsItsCounts) {
     EXPECT_NE(r.out.find(want), std::string::npos) << want << "\n" << r.out;
   }
   // The MAPhisto folder itself is accepted too, with its warnings on stderr.
-  const auto direct = run_floorcue("info " + q(jmap()));
+  const auto direct = run_floorcue("info " + shell_quote(jmap()));
   ASSERT_EQ(direct.exit_code, 0) << direct.err;
   EXPECT_NE(direct.out.find("objects:    133"), std::string::npos);
   EXPECT_EQ(lines(direct.err).size(), 21U);
@@ -75,15 +78,17 @@ TEST(ImportMaphistoCmd, InfoOnTheImportedJMapPrintsItsCounts) {
 TEST(ExportMaphistoCmd, WritesAFolderThatImportsBack) {
   TempDir tmp;
   const fs::path map = tmp / "defects.floorcue.json";
-  ASSERT_EQ(run_floorcue("import maphisto " + q(fixture()) + " -o " + q(map)).exit_code, 0);
-  const auto r = run_floorcue("export maphisto " + q(map) + " -o " + q(tmp / "out"));
+  ASSERT_EQ(run_floorcue("import maphisto " + shell_quote(fixture()) + " -o " + shell_quote(map)).exit_code,
+            0);
+  const auto r = run_floorcue("export maphisto " + shell_quote(map) + " -o " + shell_quote(tmp / "out"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("level ground, 3 rooms, 6 objects, 4 class masks"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("warning: room 5 covers no pixel centre"), std::string::npos) << r.err;
   for (const char* f : {"floor.config", "roomseg.png", "plan.png", "plan.yaml", "SemMaps/door.png"}) {
     EXPECT_TRUE(fs::is_regular_file(tmp / "out" / f)) << f;
   }
-  const auto again = run_floorcue("export maphisto " + q(map) + " -o " + q(tmp / "out2") + " --level ground");
+  const auto again = run_floorcue("export maphisto " + shell_quote(map) + " -o " + shell_quote(tmp / "out2") +
+                                  " --level ground");
   EXPECT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(test::read_text(tmp / "out" / "floor.config"), test::read_text(tmp / "out2" / "floor.config"));
 }
@@ -93,34 +98,34 @@ TEST(ImportExportCmd, MalformedInputsAreOneLineErrorsWithExitCode2) {
   fs::copy(fixture(), tmp / "bad", fs::copy_options::recursive);
   const std::string text = test::read_text(tmp / "bad" / "floor.config");
   test::write_text(tmp / "bad" / "floor.config", text.substr(0, text.size() / 2));
-  const auto truncated =
-      run_floorcue("import maphisto " + q(tmp / "bad") + " -o " + q(tmp / "x.floorcue.json"));
+  const auto truncated = run_floorcue("import maphisto " + shell_quote(tmp / "bad") + " -o " +
+                                      shell_quote(tmp / "x.floorcue.json"));
   EXPECT_EQ(truncated.exit_code, 2);
   EXPECT_EQ(lines(truncated.err).size(), 1U) << truncated.err;
   EXPECT_NE(truncated.err.find((tmp / "bad" / "floor.config").string() + ":"), std::string::npos)
       << truncated.err;
   EXPECT_FALSE(fs::exists(tmp / "x.floorcue.json"));
 
-  const auto missing =
-      run_floorcue("import maphisto " + q(tmp / "nowhere") + " -o " + q(tmp / "y.floorcue.json"));
+  const auto missing = run_floorcue("import maphisto " + shell_quote(tmp / "nowhere") + " -o " +
+                                    shell_quote(tmp / "y.floorcue.json"));
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("no such file or folder"), std::string::npos) << missing.err;
 
-  const auto empty_dir =
-      run_floorcue("import maphisto " + q(tmp.path()) + " -o " + q(tmp / "z.floorcue.json"));
+  const auto empty_dir = run_floorcue("import maphisto " + shell_quote(tmp.path()) + " -o " +
+                                      shell_quote(tmp / "z.floorcue.json"));
   EXPECT_EQ(empty_dir.exit_code, 2);
   EXPECT_NE(empty_dir.err.find("no floor.config"), std::string::npos) << empty_dir.err;
 
-  const auto no_output = run_floorcue("import maphisto " + q(fixture()));
+  const auto no_output = run_floorcue("import maphisto " + shell_quote(fixture()));
   EXPECT_EQ(no_output.exit_code, 2);
 
-  const auto bad_level =
-      run_floorcue("export maphisto " + q(fixture()) + " -o " + q(tmp / "o") + " --level 7");
+  const auto bad_level = run_floorcue("export maphisto " + shell_quote(fixture()) + " -o " +
+                                      shell_quote(tmp / "o") + " --level 7");
   EXPECT_EQ(bad_level.exit_code, 2);
   EXPECT_NE(bad_level.err.find("no level \"7\" (levels: ground)"), std::string::npos) << bad_level.err;
 
-  const auto not_a_map =
-      run_floorcue("export maphisto " + q(tmp / "nowhere.floorcue.json") + " -o " + q(tmp / "o"));
+  const auto not_a_map = run_floorcue("export maphisto " + shell_quote(tmp / "nowhere.floorcue.json") +
+                                      " -o " + shell_quote(tmp / "o"));
   EXPECT_EQ(not_a_map.exit_code, 2);
   EXPECT_EQ(lines(not_a_map.err).size(), 1U) << not_a_map.err;
 }

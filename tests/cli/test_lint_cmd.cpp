@@ -34,11 +34,11 @@ std::filesystem::path write_room(const TempDir& dir, const std::string& class_na
   return path;
 }
 
-std::string q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+using test::shell_quote;
 
 TEST(LintCommand, CleanMapExitsZero) {
   TempDir dir;
-  const CommandResult r = run_floorcue("lint " + q(write_room(dir)));
+  const CommandResult r = run_floorcue("lint " + shell_quote(write_room(dir)));
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("0 errors, 0 warnings, 0 info in 0 of 1 file"), std::string::npos) << r.out;
 }
@@ -46,7 +46,7 @@ TEST(LintCommand, CleanMapExitsZero) {
 TEST(LintCommand, ErrorFindingExitsOneAndIsGroupedUnderTheFile) {
   TempDir dir;
   const auto path = write_room(dir, "sofaa");
-  const CommandResult r = run_floorcue("lint " + q(path));
+  const CommandResult r = run_floorcue("lint " + shell_quote(path));
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_EQ(r.out.rfind(path.string() + "\n", 0), 0U) << r.out;
   EXPECT_NE(r.out.find("error   FC102 unknown-class"), std::string::npos) << r.out;
@@ -56,22 +56,27 @@ TEST(LintCommand, ErrorFindingExitsOneAndIsGroupedUnderTheFile) {
 TEST(LintCommand, FailOnWarningAndRuleOverrides) {
   TempDir dir;
   const auto path = write_room(dir, "chair");  // FC401 dynamic-class-object: a warning
-  EXPECT_EQ(run_floorcue("lint " + q(path)).exit_code, 0);
-  EXPECT_EQ(run_floorcue("lint --fail-on warning " + q(path)).exit_code, 1);
-  EXPECT_EQ(run_floorcue("lint --rule FC401=error " + q(path)).exit_code, 1);
-  EXPECT_EQ(run_floorcue("lint --fail-on warning --rule dynamic-class-object=off " + q(path)).exit_code, 0);
+  EXPECT_EQ(run_floorcue("lint " + shell_quote(path)).exit_code, 0);
+  EXPECT_EQ(run_floorcue("lint --fail-on warning " + shell_quote(path)).exit_code, 1);
+  EXPECT_EQ(run_floorcue("lint --rule FC401=error " + shell_quote(path)).exit_code, 1);
+  EXPECT_EQ(
+      run_floorcue("lint --fail-on warning --rule dynamic-class-object=off " + shell_quote(path)).exit_code,
+      0);
 }
 
 TEST(LintCommand, ConfigFileSetsRulesAndCommandLineWins) {
   TempDir dir;
   const auto path = write_room(dir, "chair");
   write_text(dir / "lint.json", R"({"rules": {"FC401": "error"}})");
-  EXPECT_EQ(run_floorcue("lint --config " + q(dir / "lint.json") + " " + q(path)).exit_code, 1);
   EXPECT_EQ(
-      run_floorcue("lint --config " + q(dir / "lint.json") + " --rule FC401=warning " + q(path)).exit_code,
-      0);
+      run_floorcue("lint --config " + shell_quote(dir / "lint.json") + " " + shell_quote(path)).exit_code, 1);
+  EXPECT_EQ(run_floorcue("lint --config " + shell_quote(dir / "lint.json") + " --rule FC401=warning " +
+                         shell_quote(path))
+                .exit_code,
+            0);
   write_text(dir / "bad.json", R"({"rules": {"FC401": "loud"}})");
-  const CommandResult bad = run_floorcue("lint --config " + q(dir / "bad.json") + " " + q(path));
+  const CommandResult bad =
+      run_floorcue("lint --config " + shell_quote(dir / "bad.json") + " " + shell_quote(path));
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("bad.json"), std::string::npos) << bad.err;
 }
@@ -79,10 +84,10 @@ TEST(LintCommand, ConfigFileSetsRulesAndCommandLineWins) {
 TEST(LintCommand, UsageAndIoErrorsExitTwo) {
   TempDir dir;
   EXPECT_EQ(run_floorcue("lint").exit_code, 2);
-  EXPECT_EQ(run_floorcue("lint --rule FC999=off " + q(write_room(dir))).exit_code, 2);
-  EXPECT_EQ(run_floorcue("lint --format xml " + q(write_room(dir))).exit_code, 2);
+  EXPECT_EQ(run_floorcue("lint --rule FC999=off " + shell_quote(write_room(dir))).exit_code, 2);
+  EXPECT_EQ(run_floorcue("lint --format xml " + shell_quote(write_room(dir))).exit_code, 2);
   const CommandResult missing =
-      run_floorcue("lint " + q(dir / "nope.floorcue.json") + " " + q(write_room(dir)));
+      run_floorcue("lint " + shell_quote(dir / "nope.floorcue.json") + " " + shell_quote(write_room(dir)));
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("nope.floorcue.json"), std::string::npos) << missing.err;
   EXPECT_NE(missing.out.find("in 0 of 1 file"), std::string::npos)
@@ -92,7 +97,7 @@ TEST(LintCommand, UsageAndIoErrorsExitTwo) {
 TEST(LintCommand, SchemaViolationIsAFindingNotACrash) {
   TempDir dir;
   write_text(dir / "bad.floorcue.json", "{\"format\": \"floorcue-semantic-map\", \"version\": 1}\n");
-  const CommandResult r = run_floorcue("lint --format github " + q(dir / "bad.floorcue.json"));
+  const CommandResult r = run_floorcue("lint --format github " + shell_quote(dir / "bad.floorcue.json"));
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.out.find("::error file=" + (dir / "bad.floorcue.json").string() +
                        ",line=1,title=FC101 schema-violation::"),
@@ -103,11 +108,11 @@ TEST(LintCommand, SchemaViolationIsAFindingNotACrash) {
 TEST(LintCommand, JsonAndJunitFormats) {
   TempDir dir;
   const auto path = write_room(dir, "sofaa");
-  const CommandResult json = run_floorcue("lint --format json " + q(path));
+  const CommandResult json = run_floorcue("lint --format json " + shell_quote(path));
   EXPECT_EQ(json.exit_code, 1);
   const auto doc = nlohmann::json::parse(json.out);
   EXPECT_EQ(doc["files"][0]["findings"][0]["rule"], "FC102");
-  const CommandResult junit = run_floorcue("lint --format junit " + q(path));
+  const CommandResult junit = run_floorcue("lint --format junit " + shell_quote(path));
   EXPECT_NE(junit.out.find("<failure type=\"error\""), std::string::npos) << junit.out;
 }
 

@@ -21,18 +21,18 @@ namespace fs = std::filesystem;
 using test::run_floorcue;
 using test::TempDir;
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+using test::shell_quote;
 fs::path youbot() { return test::shared_data_dir() / "hsmcl-youbot"; }
 const Pose2 kYouBotTruth{-0.1538, 0.3127, -3.0874};  // first ground-truth record of the log
 
 TEST(LocalizeCmd, TracksTheRealYouBotFromItsGroundTruth) {
   FLOORCUE_REQUIRE_SHARED_DATA("hsmcl-youbot");
   TempDir tmp;
-  const auto r = run_floorcue("localize " + q(youbot() / "YouBotMap.yaml") + " " +
-                              q(youbot() / "youbot-11-frames.jsonl") +
+  const auto r = run_floorcue("localize " + shell_quote(youbot() / "YouBotMap.yaml") + " " +
+                              shell_quote(youbot() / "youbot-11-frames.jsonl") +
                               " --method mcl --particles 2000 --initial-pose -0.1538,0.3127,-3.0874"
                               " --initial-std 0.2,0.2,0.1 -o " +
-                              q(tmp / "est.tum"));
+                              shell_quote(tmp / "est.tum"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("real time"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("final estimate:"), std::string::npos) << r.out;
@@ -51,10 +51,11 @@ TEST(LocalizeCmd, OutputIsByteIdenticalOnAnyThreadCount) {
   for (int threads = 1; threads <= 2; ++threads) {
     const fs::path est = tmp / ("est" + std::to_string(threads) + ".tum");
     const fs::path particles = tmp / ("p" + std::to_string(threads) + ".jsonl");
-    const auto r = run_floorcue("localize " + q(youbot() / "YouBotMap.yaml") + " " +
-                                q(youbot() / "youbot-11-frames.jsonl") + " --method mcl --particles 3000 --seed 7" +
-                                " --threads " + std::to_string(threads) + " -o " + q(est) + " --particles-out " +
-                                q(particles) + " --every 0");
+    const auto r =
+        run_floorcue("localize " + shell_quote(youbot() / "YouBotMap.yaml") + " " +
+                     shell_quote(youbot() / "youbot-11-frames.jsonl") +
+                     " --method mcl --particles 3000 --seed 7" + " --threads " + std::to_string(threads) +
+                     " -o " + shell_quote(est) + " --particles-out " + shell_quote(particles) + " --every 0");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     out[threads - 1] = test::read_text(est) + test::read_text(particles);
     // Each particle line is valid against its schema.
@@ -70,20 +71,23 @@ TEST(LocalizeCmd, OutputIsByteIdenticalOnAnyThreadCount) {
 TEST(LocalizeCmd, BadInputIsAOneLineErrorWithExitTwo) {
   FLOORCUE_REQUIRE_SHARED_DATA("hsmcl-youbot");
   TempDir tmp;
-  const std::string map = q(youbot() / "YouBotMap.yaml");
-  auto r = run_floorcue("localize " + map + " " + q(tmp / "missing.jsonl") + " -o " + q(tmp / "e.tum"));
+  const std::string map = shell_quote(youbot() / "YouBotMap.yaml");
+  auto r = run_floorcue("localize " + map + " " + shell_quote(tmp / "missing.jsonl") + " -o " +
+                        shell_quote(tmp / "e.tum"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("missing.jsonl"), std::string::npos) << r.err;
-  r = run_floorcue("localize " + map + " " + q(youbot() / "youbot-11-frames.jsonl") +
-                   " --initial-pose 1,2 -o " + q(tmp / "e.tum"));
+  r = run_floorcue("localize " + map + " " + shell_quote(youbot() / "youbot-11-frames.jsonl") +
+                   " --initial-pose 1,2 -o " + shell_quote(tmp / "e.tum"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--initial-pose expects three numbers"), std::string::npos) << r.err;
-  r = run_floorcue("localize " + map + " " + q(youbot() / "youbot-11-frames.jsonl") + " --method hmcl -o " +
-                   q(tmp / "e.tum"));
+  r = run_floorcue("localize " + map + " " + shell_quote(youbot() / "youbot-11-frames.jsonl") +
+                   " --method hmcl -o " + shell_quote(tmp / "e.tum"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("needs a room classifier"), std::string::npos) << r.err;
-  test::write_text(tmp / "bad.jsonl", "{\"type\":\"header\",\"format\":\"floorcue-log\",\"version\":1}\n{\"type\":\"odom\"}\n");
-  r = run_floorcue("localize " + map + " " + q(tmp / "bad.jsonl") + " --method mcl -o " + q(tmp / "e.tum"));
+  test::write_text(tmp / "bad.jsonl",
+                   "{\"type\":\"header\",\"format\":\"floorcue-log\",\"version\":1}\n{\"type\":\"odom\"}\n");
+  r = run_floorcue("localize " + map + " " + shell_quote(tmp / "bad.jsonl") + " --method mcl -o " +
+                   shell_quote(tmp / "e.tum"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("bad.jsonl:2"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(tmp / "e.tum"));  // nothing half-written
@@ -95,8 +99,8 @@ void write_office(const fs::path& dir) {
   map.levels[0].floor_plan.image = "office.png";
   save_occupancy_image(map.levels[0].floor_plan.grid, dir / "office.png");
   save_semantic_map(map, dir / "office.floorcue.json");
-  const auto traj = test::route_trajectory({{1, 1}, {2, 1}, {2, 5}, {2, 1}, {10, 1}, {10, 5}, {10, 1}, {6, 1}, {6, 5}},
-                                           0.0, 0.5, 1.0, 20.0);
+  const auto traj = test::route_trajectory(
+      {{1, 1}, {2, 1}, {2, 5}, {2, 1}, {10, 1}, {10, 5}, {10, 1}, {6, 1}, {6, 5}}, 0.0, 0.5, 1.0, 20.0);
   LogWriter w(dir / "tour.jsonl.gz", test::youbot_rig(91));
   test::simulate_log(map, w.header(), traj, {}, [&](const LogRecord& r) { w.write(r); });
   w.close();
@@ -105,8 +109,9 @@ void write_office(const fs::path& dir) {
 TEST(TrainRoomsCmd, TrainsFromGroundTruthAndHmclStartsInTheRightCategory) {
   TempDir tmp;
   write_office(tmp.path());
-  auto r = run_floorcue("train-rooms " + q(tmp / "office.floorcue.json") + " " + q(tmp / "tour.jsonl.gz") + " -k 3 -o " +
-                        q(tmp / "rooms.knn.json"));
+  auto r =
+      run_floorcue("train-rooms " + shell_quote(tmp / "office.floorcue.json") + " " +
+                   shell_quote(tmp / "tour.jsonl.gz") + " -k 3 -o " + shell_quote(tmp / "rooms.knn.json"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const RoomClassifier c = load_room_classifier(tmp / "rooms.knn.json");
   EXPECT_EQ(c.k, 3);
@@ -117,12 +122,14 @@ TEST(TrainRoomsCmd, TrainsFromGroundTruthAndHmclStartsInTheRightCategory) {
   {
     SemanticMap map = load_semantic_map(tmp / "office.floorcue.json");
     LogWriter w(tmp / "kitchen.jsonl", test::youbot_rig(91));
-    test::simulate_log(map, w.header(), test::route_trajectory({{10.5, 6.0}, {10.5, 6.5}}, 1.57, 0.2, 1.0, 20.0), {},
+    test::simulate_log(map, w.header(),
+                       test::route_trajectory({{10.5, 6.0}, {10.5, 6.5}}, 1.57, 0.2, 1.0, 20.0), {},
                        [&](const LogRecord& rec) { w.write(rec); });
     w.close();
   }
-  r = run_floorcue("localize " + q(tmp / "office.floorcue.json") + " " + q(tmp / "kitchen.jsonl") +
-                   " --method hmcl --particles 500 --rooms " + q(tmp / "rooms.knn.json") + " -o " + q(tmp / "e.tum"));
+  r = run_floorcue("localize " + shell_quote(tmp / "office.floorcue.json") + " " +
+                   shell_quote(tmp / "kitchen.jsonl") + " --method hmcl --particles 500 --rooms " +
+                   shell_quote(tmp / "rooms.knn.json") + " -o " + shell_quote(tmp / "e.tum"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("rooms of category \"kitchen\""), std::string::npos) << r.out;
 }

@@ -14,13 +14,14 @@ namespace fs = std::filesystem;
 // make_small_office.py), 240 x 160 px at 0.05 m/px, origin (-1, 2).
 fs::path small_office() { return test::test_data_dir() / "rooms" / "small-office"; }
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+using test::shell_quote;
 
 TEST(NewCommand, FromYamlWritesAMapWithSegmentedRoomsAndDefaultClasses) {
   test::TempDir tmp;
   const fs::path out = tmp / "maps" / "office.floorcue.json";
   fs::create_directories(out.parent_path());
-  const auto r = test::run_floorcue("new " + q(small_office() / "small-office.yaml") + " -o " + q(out));
+  const auto r = test::run_floorcue("new " + shell_quote(small_office() / "small-office.yaml") + " -o " +
+                                    shell_quote(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const SemanticMap map = load_semantic_map(out);
   EXPECT_EQ(map.name, "office");
@@ -46,8 +47,8 @@ TEST(NewCommand, FromYamlWritesAMapWithSegmentedRoomsAndDefaultClasses) {
 TEST(NewCommand, FromImageUsesResolutionAndOrigin) {
   test::TempDir tmp;
   const fs::path out = tmp / "plain.floorcue.json";
-  const auto r = test::run_floorcue("new " + q(small_office() / "small-office.pgm") +
-                                    " --resolution 0.125 --origin=-3.5,4 -o " + q(out));
+  const auto r = test::run_floorcue("new " + shell_quote(small_office() / "small-office.pgm") +
+                                    " --resolution 0.125 --origin=-3.5,4 -o " + shell_quote(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const SemanticMap map = load_semantic_map(out);
   const FloorPlan& fp = map.levels[0].floor_plan;
@@ -63,16 +64,16 @@ TEST(NewCommand, FromImageUsesResolutionAndOrigin) {
 
 TEST(NewCommand, DoorWidthOptionReachesTheSegmentation) {
   test::TempDir tmp;
-  const auto r = test::run_floorcue("new " + q(small_office() / "small-office.yaml") +
-                                    " --door-width 0.5 -o " + q(tmp / "a.floorcue.json"));
+  const auto r = test::run_floorcue("new " + shell_quote(small_office() / "small-office.yaml") +
+                                    " --door-width 0.5 -o " + shell_quote(tmp / "a.floorcue.json"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(load_semantic_map(tmp / "a.floorcue.json").levels[0].rooms.size(), 1u);  // doors stay open
 }
 
 TEST(NewCommand, BareImageWithoutResolutionIsAnError) {
   test::TempDir tmp;
-  const auto r = test::run_floorcue("new " + q(small_office() / "small-office.pgm") + " -o " +
-                                    q(tmp / "x.floorcue.json"));
+  const auto r = test::run_floorcue("new " + shell_quote(small_office() / "small-office.pgm") + " -o " +
+                                    shell_quote(tmp / "x.floorcue.json"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--resolution"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("small-office.pgm"), std::string::npos) << r.err;
@@ -83,7 +84,8 @@ TEST(NewCommand, YamlWithoutResolutionIsAnError) {
   test::TempDir tmp;
   fs::copy_file(small_office() / "small-office.pgm", tmp / "plan.pgm");
   test::write_text(tmp / "plan.yaml", "image: plan.pgm\norigin: [0, 0, 0]\nnegate: 0\n");
-  const auto r = test::run_floorcue("new " + q(tmp / "plan.yaml") + " -o " + q(tmp / "x.floorcue.json"));
+  const auto r = test::run_floorcue("new " + shell_quote(tmp / "plan.yaml") + " -o " +
+                                    shell_quote(tmp / "x.floorcue.json"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("plan.yaml"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("resolution"), std::string::npos) << r.err;
@@ -93,11 +95,12 @@ TEST(NewCommand, YamlWithoutResolutionIsAnError) {
 TEST(NewCommand, MissingImageIsAnError) {
   test::TempDir tmp;
   test::write_text(tmp / "plan.yaml", "image: gone.png\nresolution: 0.05\norigin: [0, 0, 0]\n");
-  auto r = test::run_floorcue("new " + q(tmp / "plan.yaml") + " -o " + q(tmp / "x.floorcue.json"));
+  auto r = test::run_floorcue("new " + shell_quote(tmp / "plan.yaml") + " -o " +
+                              shell_quote(tmp / "x.floorcue.json"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("gone.png"), std::string::npos) << r.err;
-  r = test::run_floorcue("new " + q(tmp / "nothing.png") + " --resolution 0.05 -o " +
-                         q(tmp / "x.floorcue.json"));
+  r = test::run_floorcue("new " + shell_quote(tmp / "nothing.png") + " --resolution 0.05 -o " +
+                         shell_quote(tmp / "x.floorcue.json"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("nothing.png"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(tmp / "x.floorcue.json"));
@@ -106,8 +109,8 @@ TEST(NewCommand, MissingImageIsAnError) {
 TEST(NewCommand, RefusesToReplaceAFileUnlessForced) {
   test::TempDir tmp;
   test::write_text(tmp / "x.floorcue.json", "precious");
-  const std::string args =
-      "new " + q(small_office() / "small-office.yaml") + " -o " + q(tmp / "x.floorcue.json");
+  const std::string args = "new " + shell_quote(small_office() / "small-office.yaml") + " -o " +
+                           shell_quote(tmp / "x.floorcue.json");
   auto r = test::run_floorcue(args);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(test::read_text(tmp / "x.floorcue.json"), "precious");

@@ -33,12 +33,24 @@ TempDir::~TempDir() {
   std::filesystem::remove_all(path_, ec);
 }
 
+std::string shell_quote(const std::filesystem::path& p) {
+  std::string out = "'";
+  for (const char c : p.string()) {
+    if (c == '\'') {
+      out += "'\\''";
+    } else {
+      out += c;
+    }
+  }
+  return out + "'";
+}
+
 CommandResult run_floorcue(const std::string& args) {
   TempDir tmp;
   const auto out = tmp / "stdout";
   const auto err = tmp / "stderr";
-  const std::string cmd = "'" + cli_binary().string() + "' " + args + " >'" + out.string() + "' 2>'" +
-                          err.string() + "' </dev/null";
+  const std::string cmd = shell_quote(cli_binary()) + " " + args + " >" + shell_quote(out) + " 2>" +
+                          shell_quote(err) + " </dev/null";
   const int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -32,7 +32,9 @@ struct CommandResult {
   std::string out;  // stdout
   std::string err;  // stderr
 };
-// Runs the floorcue binary with `args` (a shell-quoted string).
+// `p` as one word for the shell: in single quotes, a ' inside written as '\''.
+[[nodiscard]] std::string shell_quote(const std::filesystem::path& p);
+// Runs the floorcue binary with `args` (a shell-quoted string, see shell_quote).
 [[nodiscard]] CommandResult run_floorcue(const std::string& args);
 
 void write_text(const std::filesystem::path& path, const std::string& text);

@@ -15,16 +15,16 @@ using test::cad_drawings_dir;
 using test::run_floorcue;
 using test::TempDir;
 
-std::string q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+using test::shell_quote;
 
 TEST(CadCli, LayersListsRolesAndCountsAsTextAndJson) {
   FLOORCUE_REQUIRE_EZDXF_DRAWINGS();
-  const auto text = run_floorcue("cad layers " + q(cad_drawings_dir() / "office_mm.dxf"));
+  const auto text = run_floorcue("cad layers " + shell_quote(cad_drawings_dir() / "office_mm.dxf"));
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("$INSUNITS 4"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("A-WALL-PATT"), std::string::npos) << text.out;
-  const auto json =
-      run_floorcue("cad layers --json --wall-layers S-WALL " + q(cad_drawings_dir() / "office_mm.dxf"));
+  const auto json = run_floorcue("cad layers --json --wall-layers S-WALL " +
+                                 shell_quote(cad_drawings_dir() / "office_mm.dxf"));
   ASSERT_EQ(json.exit_code, 0) << json.err;
   const auto j = nlohmann::json::parse(json.out);
   EXPECT_EQ(j.at("format"), "DXF");
@@ -41,9 +41,9 @@ TEST(CadCli, LayersListsRolesAndCountsAsTextAndJson) {
 TEST(CadCli, ImportWritesTheMapAndItsFloorPlanAndRefusesToOverwrite) {
   FLOORCUE_REQUIRE_EZDXF_DRAWINGS();
   TempDir dir;
-  const std::string args = "cad import " + q(cad_drawings_dir() / "office_mm.dxf") + " -o " +
-                           q(dir / "office.floorcue.json") + " --resolution 0.1 --preview " +
-                           q(dir / "preview.png");
+  const std::string args = "cad import " + shell_quote(cad_drawings_dir() / "office_mm.dxf") + " -o " +
+                           shell_quote(dir / "office.floorcue.json") + " --resolution 0.1 --preview " +
+                           shell_quote(dir / "preview.png");
   const auto r = run_floorcue(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("3 rooms (3 named"), std::string::npos) << r.err;
@@ -59,7 +59,7 @@ TEST(CadCli, ImportWritesTheMapAndItsFloorPlanAndRefusesToOverwrite) {
   EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
   EXPECT_EQ(run_floorcue(args + " --force").exit_code, 0);
 
-  const auto re = run_floorcue("cad reimport " + q(dir / "office.floorcue.json"));
+  const auto re = run_floorcue("cad reimport " + shell_quote(dir / "office.floorcue.json"));
   ASSERT_EQ(re.exit_code, 0) << re.err;
   EXPECT_NE(re.err.find("3 matched"), std::string::npos) << re.err;
 }
@@ -68,12 +68,13 @@ TEST(CadCli, BadInputIsOneErrorLineWithExitCodeTwo) {
   FLOORCUE_REQUIRE_CAD();
   TempDir dir;
   test::write_text(dir / "plan.pdf", "%PDF");
-  const auto pdf = run_floorcue("cad import " + q(dir / "plan.pdf") + " -o " + q(dir / "m.floorcue.json"));
+  const auto pdf = run_floorcue("cad import " + shell_quote(dir / "plan.pdf") + " -o " +
+                                shell_quote(dir / "m.floorcue.json"));
   EXPECT_EQ(pdf.exit_code, 2);
   EXPECT_EQ(pdf.err, "floorcue: error: " + (dir / "plan.pdf").string() +
                          ": not a drawing floorcue reads (expected a .dxf, .dwg or .svg file)\n");
-  const auto units = run_floorcue("cad import " + q(test::cad_test_data("plan.svg")) + " -o " +
-                                  q(dir / "m.floorcue.json") + " --units furlong");
+  const auto units = run_floorcue("cad import " + shell_quote(test::cad_test_data("plan.svg")) + " -o " +
+                                  shell_quote(dir / "m.floorcue.json") + " --units furlong");
   EXPECT_EQ(units.exit_code, 2);
   EXPECT_NE(units.err.find("unknown drawing unit 'furlong'"), std::string::npos) << units.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "m.floorcue.json"));
