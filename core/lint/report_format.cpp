@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <map>
 
+#include "core/common/text.hpp"
 #include "core/lint/lint_rule.hpp"
 
 namespace floorcue {
@@ -45,8 +46,6 @@ const char* color_of(Severity s) {
   }
   return "";
 }
-
-std::string plural(int n, const char* word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
 
 std::string escape_github(std::string_view s, bool property) {
   std::string out;

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/common/text.hpp"
 #include "core/map/map_server.hpp"
 #include "core/map/maphisto.hpp"
 #include "core/map/maphisto_reader.hpp"
@@ -80,11 +81,6 @@ const Json& ConfigReader::array(const Json& value, const std::string& pointer, c
 }
 
 namespace {
-
-// "1 piece", "2 pieces", "0 holes".
-std::string count_of(int n, const std::string& noun) {
-  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
-}
 
 // Which map_server keys the block sets (the rest come from the YAML or map_server's defaults).
 struct MapBlock {
@@ -326,7 +322,7 @@ void assign_room_regions(ConfigReader& r, const cv::Mat& labels, const Occupancy
     if (lp.piece_count > 1 || lp.hole_count > 0) {
       r.warn("/rooms/" + std::to_string(index),
              "the roomseg region of this room (value " + std::to_string(lp.label) + ") has " +
-                 count_of(lp.piece_count, "piece") + " and " + count_of(lp.hole_count, "hole") +
+                 plural(lp.piece_count, "piece") + " and " + plural(lp.hole_count, "hole") +
                  "; its region is the outline of the largest piece (" + std::to_string(lp.dropped_pixels) +
                  " pixels of other pieces dropped, " + std::to_string(lp.hole_pixels) +
                  " hole pixels filled)",
