@@ -51,6 +51,7 @@ void SemanticModel::reweight(ParticleSet& particles, size_t begin, size_t end,
   // The masks of a particle's cell are a likely cache miss (the map is megabytes, particles
   // are scattered): ask for the cell a few particles ahead while this one is computed.
   constexpr size_t kAhead = 8;
+  // Flat index of particle i's cell, -1 off the grid.
   const auto cell_index = [&](size_t i) -> long {
     const int col = static_cast<int>(std::floor((particles.x_m[i] - origin_x_m_) * cells_per_m_));
     const int row =
@@ -64,15 +65,12 @@ void SemanticModel::reweight(ParticleSet& particles, size_t begin, size_t end,
       if (ahead >= 0) __builtin_prefetch(masks_.cell(static_cast<size_t>(ahead)));
     }
     const double yaw = particles.yaw_rad[i];
-    const int col = static_cast<int>(std::floor((particles.x_m[i] - origin_x_m_) * cells_per_m_));
-    const int row =
-        height_ - 1 - static_cast<int>(std::floor((particles.y_m[i] - origin_y_m_) * cells_per_m_));
+    const long here = cell_index(i);
     double sum_d = 0.0;
-    if (col < 0 || row < 0 || col >= width_ || row >= height_) {
+    if (here < 0) {
       sum_d = penalty * static_cast<double>(k_cues);
     } else {
-      const uint64_t* cell =
-          masks_.cell(static_cast<size_t>(row) * static_cast<size_t>(width_) + static_cast<size_t>(col));
+      const uint64_t* cell = masks_.cell(static_cast<size_t>(here));
       for (size_t k = 0; k < k_cues; ++k) {
         const uint64_t mask = cell[cues[k].class_index];
         if (mask == 0) {
