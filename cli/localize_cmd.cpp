@@ -12,6 +12,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/map_input.hpp"
+#include "cli/progress_bar.hpp"
 #include "core/common/error.hpp"
 #include "core/localization/localization_map.hpp"
 #include "core/localization/replay.hpp"
@@ -57,14 +58,6 @@ Pose2 parse_triple(const std::string& text, const char* option) {
   return {v[0], v[1], v[2]};
 }
 
-size_t level_index(const SemanticMap& map, const std::string& level) {
-  if (level.empty()) return 0;
-  for (size_t i = 0; i < map.levels.size(); ++i) {
-    if (map.levels[i].id == level) return i;
-  }
-  throw Error("the map has no level \"" + level + "\"");
-}
-
 SemanticMap load_map(const std::string& path) {
   const std::filesystem::path p(path);
   if (p.extension() == ".yaml" || p.extension() == ".yml") return semantic_map_from_map_server(p);
@@ -92,8 +85,8 @@ LocalizerConfig make_config(const LocalizeOptions& o) {
 
 // The level's visibility, from the cache beside the map when it matches (else built, and
 // written back when the folder is writable).
-BearingMasks load_visibility(const SemanticMap& map, size_t level, const LocalizerConfig& c, const LocalizeOptions& o,
-                             const std::string& map_path) {
+BearingMasks load_visibility(const SemanticMap& map, size_t level, const LocalizerConfig& c,
+                             const LocalizeOptions& o, const std::string& map_path) {
   VisibilityConfig vc;
   vc.bins = c.semantic.visibility_bins;
   vc.threads = std::max(1, c.threads);
@@ -106,44 +99,29 @@ BearingMasks load_visibility(const SemanticMap& map, size_t level, const Localiz
   return bearing_masks_from(cached.levels.at(level), map.classes.size());
 }
 
-class ProgressBar {
- public:
-  explicit ProgressBar(bool enabled) : enabled_(enabled) {}
-  void show(double fraction, double t_s) {
-    if (!enabled_) return;
-    const int width = 40;
-    const int filled = static_cast<int>(fraction * width);
-    std::fprintf(stderr, "\r[%s%s] %3d%%  t = %.1f s", std::string(static_cast<size_t>(filled), '#').c_str(),
-                 std::string(static_cast<size_t>(width - filled), ' ').c_str(), static_cast<int>(fraction * 100), t_s);
-    std::fflush(stderr);
-  }
-  void done() {
-    if (enabled_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  bool enabled_;
-};
-
 void print_summary(const ReplaySummary& s, const Localizer& loc, const LocalizeOptions& o) {
   const LocalizerStats& st = loc.stats();
   std::printf("method:          %s, %zu particles, seed %llu, %d thread(s)\n", to_string(loc.config().method),
-              loc.config().particles, static_cast<unsigned long long>(loc.config().seed), std::max(1, loc.config().threads));
+              loc.config().particles, static_cast<unsigned long long>(loc.config().seed),
+              std::max(1, loc.config().threads));
   std::printf("log:             %zu records, %.3f s of data\n", s.records, s.log_duration_s());
   std::printf("wall time:       %.3f s (%.1fx real time)\n", s.wall_s, s.real_time_factor());
-  std::printf("updates:         %zu lidar, %zu semantic, %zu resamplings, %zu particles injected\n", st.lidar_updates,
-              st.semantic_updates, st.resamplings, st.injected_particles);
-  std::printf("initialisation:  %s\n", st.initialization.empty() ? "none (never initialised)" : st.initialization.c_str());
+  std::printf("updates:         %zu lidar, %zu semantic, %zu resamplings, %zu particles injected\n",
+              st.lidar_updates, st.semantic_updates, st.resamplings, st.injected_particles);
+  std::printf("initialisation:  %s\n",
+              st.initialization.empty() ? "none (never initialised)" : st.initialization.c_str());
   if (st.unknown_class_detections > 0) {
     std::printf("ignored:         %zu detections of classes not in the map\n", st.unknown_class_detections);
   }
   if (loc.initialized()) {
     const PoseEstimate& e = loc.estimate();
-    std::printf("final estimate:  x = %.3f m, y = %.3f m, yaw = %.4f rad (std %.3f m, %.4f rad), %s\n", e.pose.x_m,
-                e.pose.y_m, e.pose.yaw_rad, e.xy_std_m, e.yaw_std_rad, e.converged ? "converged" : "not converged");
+    std::printf("final estimate:  x = %.3f m, y = %.3f m, yaw = %.4f rad (std %.3f m, %.4f rad), %s\n",
+                e.pose.x_m, e.pose.y_m, e.pose.yaw_rad, e.xy_std_m, e.yaw_std_rad,
+                e.converged ? "converged" : "not converged");
   }
   std::printf("estimates:       %zu written to %s\n", s.estimates_written, o.output.c_str());
-  if (!o.particles_out.empty()) std::printf("particles:       %zu snapshots in %s\n", s.particle_snapshots, o.particles_out.c_str());
+  if (!o.particles_out.empty())
+    std::printf("particles:       %zu snapshots in %s\n", s.particle_snapshots, o.particles_out.c_str());
 }
 
 int run_localize(const LocalizeOptions& o) {
@@ -172,22 +150,29 @@ int run_localize(const LocalizeOptions& o) {
 
 void register_localize(CLI::App& app, Runner& run) {
   auto o = std::make_shared<LocalizeOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "localize",
-      "Replay a sensor log through the localizer (HSMCL or an ablation) and write the pose estimates as a TUM "
-      "trajectory (docs/localizer.md)");
-  sub->add_option("map", o->map, "A map (NAME.floorcue.json), a MAPhisto folder, or a map_server YAML")->required();
+  CLI::App* sub = app.add_subcommand("localize",
+                                     "Replay a sensor log through the localizer (HSMCL or an ablation) and "
+                                     "write the pose estimates as a TUM "
+                                     "trajectory (docs/localizer.md)");
+  sub->add_option("map", o->map, "A map (NAME.floorcue.json), a MAPhisto folder, or a map_server YAML")
+      ->required();
   sub->add_option("log", o->log, "A log (.jsonl or .jsonl.gz, ../shared/spec/log-format-v1.md)")->required();
-  sub->add_option("-o,--output", o->output, "Estimated trajectory, TUM format (one line per filter update)")->required();
-  o->method_opt = sub->add_option("--method", o->method, "mcl, hmcl, smcl or hsmcl (default: the config's, hsmcl)");
+  sub->add_option("-o,--output", o->output, "Estimated trajectory, TUM format (one line per filter update)")
+      ->required();
+  o->method_opt =
+      sub->add_option("--method", o->method, "mcl, hmcl, smcl or hsmcl (default: the config's, hsmcl)");
   o->particles_opt = sub->add_option("--particles", o->particles, "Number of particles (default 10000)");
   o->seed_opt = sub->add_option("--seed", o->seed, "Random seed (default 1): same seed, same output");
-  o->threads_opt = sub->add_option("--threads", o->threads, "Threads (default 1); the output does not depend on it");
+  o->threads_opt =
+      sub->add_option("--threads", o->threads, "Threads (default 1); the output does not depend on it");
   sub->add_option("--config", o->config, "localizer.json (schemas/localizer-config.schema.json)");
   sub->add_option("--rooms", o->rooms, "Room classifier from `floorcue train-rooms` (hmcl, hsmcl)");
-  sub->add_option("--initial-pose", o->initial_pose, "X,Y,YAW: track from this pose instead of localizing globally");
-  sub->add_option("--initial-std", o->initial_std, "SX,SY,SYAW: spread around --initial-pose (default 0.5,0.5,0.2)");
-  sub->add_option("--particles-out", o->particles_out, "Particle snapshots, JSON Lines (schemas/log-particles.schema.json)");
+  sub->add_option("--initial-pose", o->initial_pose,
+                  "X,Y,YAW: track from this pose instead of localizing globally");
+  sub->add_option("--initial-std", o->initial_std,
+                  "SX,SY,SYAW: spread around --initial-pose (default 0.5,0.5,0.2)");
+  sub->add_option("--particles-out", o->particles_out,
+                  "Particle snapshots, JSON Lines (schemas/log-particles.schema.json)");
   sub->add_option("--every", o->every_s, "Log seconds between particle snapshots (default 1.0)");
   sub->add_option("--level", o->level, "Level id to localize on (default: the first)");
   sub->add_option("--visibility", o->visibility, "Visibility cache file (default: beside the map)");

@@ -38,4 +38,12 @@ void print_import_warnings(const LoadedMap& loaded, std::ostream& out) {
   }
 }
 
+size_t level_index(const SemanticMap& map, const std::string& level) {
+  if (level.empty()) return 0;
+  for (size_t i = 0; i < map.levels.size(); ++i) {
+    if (map.levels[i].id == level) return i;
+  }
+  throw Error("the map has no level \"" + level + "\"");
+}
+
 }  // namespace floorcue::cli

@@ -19,4 +19,7 @@ struct LoadedMap {
 [[nodiscard]] LoadedMap load_map_input(const std::string& path, bool load_images = true);
 void print_import_warnings(const LoadedMap& loaded, std::ostream& out);
 
+// The index of the level with id `level` (--level); "" = the first. Error when absent.
+[[nodiscard]] size_t level_index(const SemanticMap& map, const std::string& level);
+
 }  // namespace floorcue::cli

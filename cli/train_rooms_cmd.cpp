@@ -28,11 +28,7 @@ struct TrainRoomsOptions {
 int run_train_rooms(const TrainRoomsOptions& o) {
   const LoadedMap loaded = load_map_input(o.map);
   print_import_warnings(loaded, std::cerr);
-  size_t level = 0;
-  if (!o.level.empty()) {
-    while (level < loaded.map.levels.size() && loaded.map.levels[level].id != o.level) ++level;
-    if (level == loaded.map.levels.size()) throw Error("the map has no level \"" + o.level + "\"");
-  }
+  const size_t level = level_index(loaded.map, o.level);
   RoomTrainingConfig config;
   config.k = o.k;
   if (!o.config.empty()) config.detections = load_localizer_config(o.config).semantic.detections;
@@ -40,19 +36,21 @@ int run_train_rooms(const TrainRoomsOptions& o) {
   RoomTrainingReport report;
   const RoomClassifier classifier = train_room_classifier(loaded.map, level, logs, config, &report);
   save_room_classifier(classifier, o.output);
-  std::printf("frames:   %zu (%zu without confident detections, %zu without ground truth, %zu outside rooms)\n",
-              report.frames, report.empty_frames, report.no_ground_truth, report.outside_rooms);
-  for (const auto& [category, n] : report.samples_per_category) std::printf("  %-12s %zu samples\n", category.c_str(), n);
+  std::printf(
+      "frames:   %zu (%zu without confident detections, %zu without ground truth, %zu outside rooms)\n",
+      report.frames, report.empty_frames, report.no_ground_truth, report.outside_rooms);
+  for (const auto& [category, n] : report.samples_per_category)
+    std::printf("  %-12s %zu samples\n", category.c_str(), n);
   std::printf("wrote %s (k = %d, %zu samples)\n", o.output.c_str(), classifier.k, classifier.samples.size());
   return kExitOk;
 }
 
 void register_train_rooms(CLI::App& app, Runner& run) {
   auto o = std::make_shared<TrainRoomsOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "train-rooms",
-      "Train the room-category classifier (k-NN over per-class detection counts, paper Sec. III-F) from logs with "
-      "ground truth");
+  CLI::App* sub = app.add_subcommand("train-rooms",
+                                     "Train the room-category classifier (k-NN over per-class detection "
+                                     "counts, paper Sec. III-F) from logs with "
+                                     "ground truth");
   sub->add_option("map", o->map, "The map whose rooms and categories label the frames")->required();
   sub->add_option("logs", o->logs, "Logs with detections and ground truth")->required();
   sub->add_option("-o,--output", o->output, "Classifier file (schemas/rooms-knn.schema.json)")->required();

@@ -1,0 +1,210 @@
+#include "core/sim/sensor_rig.hpp"
+
+#include <fstream>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "core/common/error.hpp"
+#include "core/common/json_text.hpp"
+#include "core/common/schema.hpp"
+
+namespace floorcue::sim {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+constexpr const char* kRigFormat = "floorcue-sensor-rig";
+
+template <typename T>
+void read(const Json& j, const char* key, T& out) {
+  if (const auto it = j.find(key); it != j.end()) out = it->template get<T>();
+}
+
+Pose2 pose_of(const Json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
+Json json_of(const Pose2& p) { return Json::array({p.x_m, p.y_m, p.yaw_rad}); }
+
+}  // namespace
+
+LogHeader SensorRig::log_header(const std::string& notes) const {
+  LogHeader h;
+  h.robot = robot;
+  h.notes = notes;
+  h.lidars = lidars;
+  h.cameras = cameras;
+  return h;
+}
+
+SensorRig youbot_rig() {
+  SensorRig rig;
+  rig.robot = "youbot (simulated)";
+  constexpr double kAngle = 2.268928050994873;
+  rig.lidars = {{"front_laser", {0.25, 0.155, 0.785}, -kAngle, kAngle, 1041, 0.1, 30.0},
+                {"rear_laser", {-0.25, -0.155, -2.356}, -kAngle, kAngle, 1041, 0.1, 30.0}};
+  const double pi = std::numbers::pi;
+  rig.cameras = {{"cam0",
+                  640,
+                  480,
+                  614.6570434570312,
+                  614.308349609375,
+                  326.6780090332031,
+                  242.25645446777344,
+                  {0, 0, 0}},
+                 {"cam1",
+                  640,
+                  480,
+                  380.07025146484375,
+                  379.66119384765625,
+                  324.4729919433594,
+                  237.78517150878906,
+                  {0, 0, -pi / 2}},
+                 {"cam2",
+                  640,
+                  480,
+                  380.07025146484375,
+                  379.66119384765625,
+                  324.4729919433594,
+                  237.78517150878906,
+                  {0, 0, pi}},
+                 {"cam3",
+                  640,
+                  480,
+                  380.07025146484375,
+                  379.66119384765625,
+                  324.4729919433594,
+                  237.78517150878906,
+                  {0, 0, pi / 2}}};
+  return rig;
+}
+
+SensorRig parse_sensor_rig(std::string_view text, const std::string& file) {
+  const Json j = parse_json(text, file);
+  require_schema(j, "sensor-rig.schema.json", file, text);
+  const JsonLineIndex lines(text);
+  auto fail = [&](const std::string& pointer, const std::string& message) {
+    throw Error(message, {file, lines.line_of(pointer), 0, pointer});
+  };
+  SensorRig rig;
+  read(j, "robot", rig.robot);
+  read(j, "radius_m", rig.radius_m);
+  read(j, "speed_mps", rig.speed_mps);
+  read(j, "turn_rate_rad_s", rig.turn_rate_rad_s);
+  if (const auto it = j.find("rates_hz"); it != j.end()) {
+    read(*it, "odometry", rig.odometry_hz);
+    read(*it, "lidar", rig.lidar_hz);
+    read(*it, "camera", rig.camera_hz);
+  }
+  std::set<std::string> ids;
+  const Json& lidars = j.at("lidars");
+  for (size_t i = 0; i < lidars.size(); ++i) {
+    const Json& l = lidars[i];
+    LidarInfo info{l.at("id").get<std::string>(),   pose_of(l.at("pose")),    l.at("angle_min").get<double>(),
+                   l.at("angle_max").get<double>(), l.at("count").get<int>(), l.at("range_min").get<double>(),
+                   l.at("range_max").get<double>()};
+    const std::string at = "/lidars/" + std::to_string(i);
+    if (!ids.insert(info.id).second) fail(at + "/id", "sensor id \"" + info.id + "\" is used twice");
+    if (!(info.angle_max_rad > info.angle_min_rad)) fail(at + "/angle_max", "expected angle_max > angle_min");
+    if (!(info.range_max_m > info.range_min_m)) fail(at + "/range_max", "expected range_max > range_min");
+    rig.lidars.push_back(info);
+  }
+  const Json& cameras = j.at("cameras");
+  for (size_t i = 0; i < cameras.size(); ++i) {
+    const Json& c = cameras[i];
+    CameraInfo info{c.at("id").get<std::string>(), c.at("width").get<int>(), c.at("height").get<int>(),
+                    c.at("fx").get<double>(),      c.at("fy").get<double>(), c.at("cx").get<double>(),
+                    c.at("cy").get<double>(),      pose_of(c.at("pose"))};
+    if (!ids.insert(info.id).second)
+      fail("/cameras/" + std::to_string(i) + "/id", "sensor id \"" + info.id + "\" is used twice");
+    rig.cameras.push_back(info);
+  }
+  if (const auto it = j.find("odometry_noise"); it != j.end()) {
+    read(*it, "translation_noise", rig.odometry.translation_noise);
+    read(*it, "rotation_noise", rig.odometry.rotation_noise);
+    read(*it, "scale_bias_sigma", rig.odometry.scale_bias_sigma);
+    read(*it, "yaw_drift_rad_per_m", rig.odometry.yaw_drift_rad_per_m);
+  }
+  if (const auto it = j.find("lidar_noise"); it != j.end()) {
+    read(*it, "range_sigma_m", rig.lidar_noise.range_sigma_m);
+    read(*it, "dropout_probability", rig.lidar_noise.dropout_probability);
+    read(*it, "spurious_probability", rig.lidar_noise.spurious_probability);
+    read(*it, "resolution_m", rig.lidar_noise.resolution_m);
+  }
+  if (const auto it = j.find("detector"); it != j.end()) {
+    DetectorModel& d = rig.detector;
+    read(*it, "max_range_m", d.max_range_m);
+    read(*it, "detection_probability", d.detection_probability);
+    read(*it, "min_visible_fraction", d.min_visible_fraction);
+    read(*it, "confidence_mean", d.confidence_mean);
+    read(*it, "confidence_sigma", d.confidence_sigma);
+    read(*it, "false_positives_per_image", d.false_positives_per_image);
+    read(*it, "false_positive_confidence_mean", d.false_positive_confidence_mean);
+    read(*it, "confusion_probability", d.confusion_probability);
+    read(*it, "bbox_sigma_px", d.bbox_sigma_px);
+  }
+  return rig;
+}
+
+SensorRig load_sensor_rig(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot read the sensor rig", {path.string()});
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_sensor_rig(text.str(), path.string());
+}
+
+Json to_json(const SensorRig& rig) {
+  Json j;
+  j["format"] = kRigFormat;
+  j["version"] = 1;
+  j["robot"] = rig.robot;
+  j["radius_m"] = rig.radius_m;
+  j["speed_mps"] = rig.speed_mps;
+  j["turn_rate_rad_s"] = rig.turn_rate_rad_s;
+  j["rates_hz"] = {{"odometry", rig.odometry_hz}, {"lidar", rig.lidar_hz}, {"camera", rig.camera_hz}};
+  Json lidars = Json::array();
+  for (const LidarInfo& l : rig.lidars) {
+    lidars.push_back({{"id", l.id},
+                      {"pose", json_of(l.pose)},
+                      {"angle_min", l.angle_min_rad},
+                      {"angle_max", l.angle_max_rad},
+                      {"count", l.count},
+                      {"range_min", l.range_min_m},
+                      {"range_max", l.range_max_m}});
+  }
+  j["lidars"] = lidars;
+  Json cameras = Json::array();
+  for (const CameraInfo& c : rig.cameras) {
+    cameras.push_back({{"id", c.id},
+                       {"width", c.width_px},
+                       {"height", c.height_px},
+                       {"fx", c.fx_px},
+                       {"fy", c.fy_px},
+                       {"cx", c.cx_px},
+                       {"cy", c.cy_px},
+                       {"pose", json_of(c.pose)}});
+  }
+  j["cameras"] = cameras;
+  const OdometryNoise& o = rig.odometry;
+  j["odometry_noise"] = {{"translation_noise", o.translation_noise},
+                         {"rotation_noise", o.rotation_noise},
+                         {"scale_bias_sigma", o.scale_bias_sigma},
+                         {"yaw_drift_rad_per_m", o.yaw_drift_rad_per_m}};
+  const LidarNoise& n = rig.lidar_noise;
+  j["lidar_noise"] = {{"range_sigma_m", n.range_sigma_m},
+                      {"dropout_probability", n.dropout_probability},
+                      {"spurious_probability", n.spurious_probability},
+                      {"resolution_m", n.resolution_m}};
+  const DetectorModel& d = rig.detector;
+  j["detector"] = {{"max_range_m", d.max_range_m},
+                   {"detection_probability", d.detection_probability},
+                   {"min_visible_fraction", d.min_visible_fraction},
+                   {"confidence_mean", d.confidence_mean},
+                   {"confidence_sigma", d.confidence_sigma},
+                   {"false_positives_per_image", d.false_positives_per_image},
+                   {"false_positive_confidence_mean", d.false_positive_confidence_mean},
+                   {"confusion_probability", d.confusion_probability},
+                   {"bbox_sigma_px", d.bbox_sigma_px}};
+  return j;
+}
+
+}  // namespace floorcue::sim
