@@ -27,6 +27,7 @@ struct SimulateOptions {
   int random_goals = 10;
   double duration_s = 120.0;
   uint64_t seed = 1;
+  std::string start;
   std::string rig;
   std::string world;
   std::string level;
@@ -84,6 +85,15 @@ int run_simulate(const SimulateOptions& o) {
   config.seed = o.seed;
   config.duration_s = o.duration_s;
   config.random_goals = o.random_goals;
+  if (!o.start.empty()) {
+    std::istringstream in(o.start);
+    double x = 0.0, y = 0.0;
+    char comma = 0;
+    if (!(in >> x >> comma >> y) || comma != ',' || !(in >> std::ws).eof()) {
+      throw Error("--start expects X,Y in map metres, not \"" + o.start + "\"");
+    }
+    config.start = Point2(x, y);
+  }
   if (!o.route.empty()) {
     const sim::RouteFile route = sim::load_route(o.route);
     config.waypoints = route.waypoints;
@@ -122,6 +132,8 @@ void register_simulate(CLI::App& app, Runner& run) {
          "--random-route", o->random_goals,
          "Visit N random places in random rooms (default 10); more are added until --duration is filled")
       ->check(CLI::NonNegativeNumber)
+      ->excludes(route);
+  sub->add_option("--start", o->start, "X,Y: where a random route starts (default: a random place)")
       ->excludes(route);
   sub->add_option("--duration", o->duration_s, "Seconds of log (default 120); a --route may end earlier");
   sub->add_option("--seed", o->seed, "Random seed (default 1): same inputs and seed, same log");

@@ -52,7 +52,9 @@ struct SensorRig {
   double turn_rate_rad_s = 0.6;
   double odometry_hz = 20.0;  // odometry and ground truth
   double lidar_hz = 10.0;     // every lidar scans at this rate, all at the same instants
-  double camera_hz = 4.0;     // every camera delivers an image at this rate
+  // Every camera delivers detections at this rate: on the paper's robot computer (Table VI)
+  // YOLOv5s takes 57 ms per 320x240 image and the semantic update 55 ms, about 3.5 Hz for 4 cameras.
+  double camera_hz = 3.5;
   std::vector<LidarInfo> lidars;
   std::vector<CameraInfo> cameras;
   OdometryNoise odometry;

@@ -245,10 +245,17 @@ SimulationSummary simulate(const SemanticMap& world_map, const SimulationConfig&
       path.insert(path.end(), leg->begin() + 1, leg->end());
     }
   } else {
-    const std::optional<Point2> start = planner.random_point(route_rng, level, std::nullopt, std::nullopt);
-    if (!start)
+    const std::optional<Point2> start =
+        config.start ? config.start : planner.random_point(route_rng, level, std::nullopt, std::nullopt);
+    if (!start) {
       throw Error("the map has no free space where the robot fits (radius " + std::to_string(rig.radius_m) +
                   " m)");
+    }
+    if (!planner.drivable(*start)) {
+      throw Error("the start (" + std::to_string(start->x()) + ", " + std::to_string(start->y()) +
+                  ") is not where the robot fits (closer than " + std::to_string(rig.radius_m) +
+                  " m to an obstacle, or outside the free space)");
+    }
     path.push_back(*start);
     start_yaw = route_rng.uniform(-std::numbers::pi, std::numbers::pi);
     extend_random(planner, level, route_rng, path, config.random_goals,

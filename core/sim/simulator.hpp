@@ -23,7 +23,8 @@ struct SimulationConfig {
   // `random_goals` random places in random rooms, from a random start.
   std::vector<Point2> waypoints;
   int random_goals = 10;
-  double start_yaw_rad = 0.0;  // with waypoints; a random route starts with a random yaw
+  std::optional<Point2> start;  // a random route's start (default: random); its yaw is random
+  double start_yaw_rad = 0.0;   // with waypoints; a random route starts with a random yaw
 };
 
 struct SimulationSummary {

@@ -219,7 +219,7 @@ TEST(Simulator, LogPassesTheReadersChecksAndSameSeedSameLog) {
   EXPECT_EQ(n, s.records);
   EXPECT_EQ(kinds[0], 401U);       // odometry at 20 Hz for 20 s, both ends included
   EXPECT_EQ(kinds[1], 2U * 201U);  // two lidars at 10 Hz
-  EXPECT_EQ(kinds[2], 4U * 81U);   // four cameras at 4 Hz
+  EXPECT_EQ(kinds[2], 4U * 71U);   // four cameras at 3.5 Hz
   EXPECT_EQ(kinds[3], 401U);
 }
 
