@@ -52,11 +52,25 @@ SemanticMap office_without_furniture() {
   return map;
 }
 
+// The ground truth at `t`, linearly interpolated between the records around it (cameras
+// run at 3.5 Hz, the ground truth at 20 Hz).
 Pose2 truth_at(const std::vector<LogRecord>& records, double t) {
+  std::optional<GroundTruthRecord> before;
   for (const LogRecord& r : records) {
-    if (const auto* g = std::get_if<GroundTruthRecord>(&r); g != nullptr && g->t_s == t) return g->pose;
+    const auto* g = std::get_if<GroundTruthRecord>(&r);
+    if (g == nullptr) continue;
+    if (g->t_s == t) return g->pose;
+    if (g->t_s < t) {
+      before = *g;
+      continue;
+    }
+    if (!before) break;
+    const double a = (t - before->t_s) / (g->t_s - before->t_s);
+    const Pose2& p = before->pose;
+    return {p.x_m + a * (g->pose.x_m - p.x_m), p.y_m + a * (g->pose.y_m - p.y_m),
+            wrap_angle(p.yaw_rad + a * wrap_angle(g->pose.yaw_rad - p.yaw_rad))};
   }
-  ADD_FAILURE() << "no ground truth at t = " << t;
+  ADD_FAILURE() << "no ground truth around t = " << t;
   return {};
 }
 
