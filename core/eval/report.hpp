@@ -1,0 +1,37 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/eval/runner.hpp"
+#include "core/map/semantic_map.hpp"
+
+namespace floorcue {
+
+inline constexpr const char* kEvalReportFormat = "floorcue-eval-report";
+inline constexpr int kEvalReportVersion = 1;
+
+// report.json (schemas/eval-report.schema.json): parameters, logs, every run, aggregates per
+// method and per (log, method). Undefined values (no convergence, no successful run) are
+// null. Trajectory paths are written relative to `report_dir`.
+[[nodiscard]] nlohmann::ordered_json evaluation_json(const EvaluationResult& result,
+                                                     const std::filesystem::path& report_dir);
+
+// report.md: the paper's Table III (success per sequence and method), Table IV (ATE per
+// sequence), Table V (the ablation), then every run.
+[[nodiscard]] std::string evaluation_markdown(const EvaluationResult& result);
+
+// Writes report.json, report.md and the plots (trajectories-<log>.png, error-<log>.png,
+// success.png) into `report_dir`, each file atomically. Used by `floorcue evaluate` and the editor.
+void write_evaluation_report(const EvaluationResult& result, const SemanticMap& map,
+                             const std::filesystem::path& report_dir);
+
+// JSON null for an undefined value, else the number (rounded to `decimals`).
+[[nodiscard]] nlohmann::ordered_json optional_number(const std::optional<double>& value, int decimals = 6);
+// "1.234" with `decimals` places, "-" for an undefined value.
+[[nodiscard]] std::string format_number(const std::optional<double>& value, int decimals);
+
+}  // namespace floorcue
