@@ -121,10 +121,6 @@ cv::Mat plot_trajectories(const SemanticMap& map, const EvaluationResult& result
   legend.sections.insert(legend.sections.begin(), lines);
   Canvas canvas = make_map_canvas(level, o, legend, title);
   draw_map_content(canvas, map, level, o);
-  std::vector<Point2> truth;
-  for (const GroundTruthRecord& g : result.logs[log].truth.ground_truth)
-    truth.emplace_back(g.pose.x_m, g.pose.y_m);
-  canvas.polyline(truth, with_alpha(kTruthColor), 3);
   for (const Method m : result.methods) {
     const EvaluatedRun* run = first_run(result, m, log);
     if (run == nullptr || run->estimate.empty()) continue;
@@ -132,6 +128,11 @@ cv::Mat plot_trajectories(const SemanticMap& map, const EvaluationResult& result
     for (const StampedPose& p : run->estimate) pts.emplace_back(p.pose.x_m, p.pose.y_m);
     canvas.polyline(pts, with_alpha(method_color(m), 220), 2);
   }
+  // The truth last and thin, so that estimates along it do not hide it.
+  std::vector<Point2> truth;
+  for (const GroundTruthRecord& g : result.logs[log].truth.ground_truth)
+    truth.emplace_back(g.pose.x_m, g.pose.y_m);
+  canvas.polyline(truth, with_alpha(kTruthColor), 1);
   draw_map_annotations(canvas, title, legend, o);
   return canvas.image().clone();
 }
