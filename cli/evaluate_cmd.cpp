@@ -134,11 +134,12 @@ class ProgressCounter {
 
 }  // namespace
 
-void add_evaluation_flags(CLI::App& sub, EvaluationFlags& f) {
+void add_evaluation_flags(CLI::App& sub, EvaluationFlags& f, bool with_seed) {
   sub.add_option("--methods", f.methods, "Comma-separated: mcl, hmcl, smcl, hsmcl (default: all four)");
   sub.add_option("--runs", f.runs, "Runs per log and method, run r with seed S + r (default 5)");
   f.particles_opt = sub.add_option("--particles", f.particles, "Particles (default: the config's, 10000)");
-  f.seed_opt = sub.add_option("--seed", f.seed, "Seed S of the first run (default: the config's, 1)");
+  if (with_seed)
+    f.seed_opt = sub.add_option("--seed", f.seed, "Seed S of the first run (default: the config's, 1)");
   sub.add_option("--threads", f.threads,
                  "Runs in parallel (default: all cores); results do not depend on it");
   sub.add_option("--config", f.config, "localizer.json (schemas/localizer-config.schema.json)");

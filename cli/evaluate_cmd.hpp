@@ -25,8 +25,9 @@ struct EvaluationFlags {
   CLI::Option* seed_opt = nullptr;
 };
 
-// --methods, --runs, --particles, --seed, --threads, --config, --rooms, --level, -q.
-void add_evaluation_flags(CLI::App& sub, EvaluationFlags& flags);
+// --methods, --runs, --particles, --seed (unless !with_seed), --threads, --config, --rooms,
+// --level, -q. `floorcue compare` leaves --seed to the simulator's --simulate N --seed K.
+void add_evaluation_flags(CLI::App& sub, EvaluationFlags& flags, bool with_seed = true);
 
 // The runner's options from the flags, with a progress counter and notes on stderr (unless
 // quiet). `runs_dir` receives the trajectories; the level is looked up in `map`.

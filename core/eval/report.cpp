@@ -16,7 +16,9 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json summary_json(const RunSummary& s) {
+}  // namespace
+
+Json run_summary_json(const RunSummary& s) {
   Json j;
   j["runs"] = s.runs;
   j["successes"] = s.successes;
@@ -41,6 +43,8 @@ Json parameters_json(const EvaluationResult& r) {
   p["localizer"] = to_json(r.localizer);
   return p;
 }
+
+namespace {
 
 Json run_json(const EvaluationResult& result, const EvaluatedRun& r, const std::filesystem::path& dir) {
   Json j;
@@ -111,7 +115,7 @@ Json evaluation_json(const EvaluationResult& result, const std::filesystem::path
   for (const EvaluatedRun& r : result.results) j["runs"].push_back(run_json(result, r, report_dir));
   j["methods"] = Json::array();
   for (const Method m : result.methods) {
-    Json s = summary_json(summarize(select_runs(result, m)));
+    Json s = run_summary_json(summarize(select_runs(result, m)));
     const StableAte st = stable_ate(result, m);
     Json e{{"method", to_string(m)}, {"hierarchy", uses_rooms(m)}, {"semantics", uses_semantics(m)}};
     e.update(s);
@@ -124,7 +128,7 @@ Json evaluation_json(const EvaluationResult& result, const std::filesystem::path
   for (size_t l = 0; l < result.logs.size(); ++l) {
     for (const Method m : result.methods) {
       Json e{{"log", result.logs[l].name}, {"method", to_string(m)}};
-      e.update(summary_json(summarize(select_runs(result, m, l))));
+      e.update(run_summary_json(summarize(select_runs(result, m, l))));
       j["per_log"].push_back(e);
     }
   }

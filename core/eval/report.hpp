@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/eval/runner.hpp"
+#include "core/eval/summary.hpp"
 #include "core/map/semantic_map.hpp"
 
 namespace floorcue {
@@ -28,6 +29,11 @@ inline constexpr int kEvalReportVersion = 1;
 // success.png) into `report_dir`, each file atomically. Used by `floorcue evaluate` and the editor.
 void write_evaluation_report(const EvaluationResult& result, const SemanticMap& map,
                              const std::filesystem::path& report_dir);
+
+// {"runs", "successes", "success_rate", "mean_ate_m", "mean_ate_rad", "mean_convergence_s"}.
+[[nodiscard]] nlohmann::ordered_json run_summary_json(const RunSummary& summary);
+// The "parameters" object of report.json: methods, runs, particles, seed, metrics, localizer.
+[[nodiscard]] nlohmann::ordered_json parameters_json(const EvaluationResult& result);
 
 // JSON null for an undefined value, else the number (rounded to `decimals`).
 [[nodiscard]] nlohmann::ordered_json optional_number(const std::optional<double>& value, int decimals = 6);

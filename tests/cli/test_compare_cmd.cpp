@@ -1,0 +1,73 @@
+// floorcue compare, end to end on the synthetic office.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/common/json_text.hpp"
+#include "core/map/native_format.hpp"
+#include "tests/core/eval/eval_test_world.hpp"
+#include "tests/support/test_support.hpp"
+
+namespace floorcue {
+namespace {
+
+namespace fs = std::filesystem;
+using test::run_floorcue;
+using test::shell_quote;
+using test::TempDir;
+
+// MAP_B: the office with its corridor renamed (the same geometry and objects).
+fs::path write_renamed_copy(const fs::path& map_a, const fs::path& map_b) {
+  SemanticMap b = load_semantic_map(map_a);
+  b.levels[0].find_room(1)->name = "hall";
+  save_semantic_map(b, map_b);
+  return map_b;
+}
+
+TEST(CompareCmd, SameGeometryTwiceIsNoSignificantChange) {
+  TempDir tmp;
+  const fs::path a = test::write_office_map(tmp.path());
+  const fs::path b = write_renamed_copy(a, tmp / "office-b.floorcue.json");
+  const fs::path log = test::write_office_log(tmp / "corridor.jsonl", {{1, 1}, {4, 1}});
+  const fs::path config = test::write_tracking_config(tmp / "localizer.json", {1, 1, 0});
+  const auto r =
+      run_floorcue("compare " + shell_quote(a) + " " + shell_quote(b) + " --logs " + shell_quote(log) +
+                   " --methods mcl,smcl --runs 2 --particles 300 --threads 2 --config " +
+                   shell_quote(config) + " -o " + shell_quote(tmp / "cmp"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("no significant change: success +0 pp, ATE +0.000 m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("hall (#1)"), std::string::npos) << r.out;
+  const auto doc = parse_json(test::read_text(tmp / "cmp" / "compare.json"), "compare.json");
+  EXPECT_EQ(doc["overall"]["a"]["runs"], 4);
+  EXPECT_EQ(doc["overall"]["change"]["success_pp"], 0.0);
+  EXPECT_EQ(doc["rooms"][0]["label"], "hall (#1)");
+  EXPECT_EQ(doc["methods"].size(), 2U);
+  EXPECT_NE(test::read_text(tmp / "cmp" / "compare.md").find("no significant change"), std::string::npos);
+  EXPECT_TRUE(fs::exists(tmp / "cmp" / "a" / "report.md"));
+  EXPECT_TRUE(fs::exists(tmp / "cmp" / "b" / "success.png"));
+}
+
+TEST(CompareCmd, BadInputIsAClearErrorWithExitTwo) {
+  TempDir tmp;
+  const fs::path a = test::write_office_map(tmp.path());
+  const fs::path log = test::write_office_log(tmp / "corridor.jsonl", {{1, 1}, {2, 1}});
+  const std::string maps = "compare " + shell_quote(a) + " " + shell_quote(a);
+  auto r = run_floorcue(maps + " --methods mcl -o " + shell_quote(tmp / "cmp"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--logs"), std::string::npos) << r.err;
+  r = run_floorcue("compare " + shell_quote(a) + " " + shell_quote(tmp / "nope.floorcue.json") + " --logs " +
+                   shell_quote(log) + " --methods mcl -o " + shell_quote(tmp / "cmp"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("nope.floorcue.json"), std::string::npos) << r.err;
+  r = run_floorcue(maps + " --logs " + shell_quote(tmp / "missing.jsonl") + " --methods mcl -o " +
+                   shell_quote(tmp / "cmp"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("missing.jsonl"), std::string::npos) << r.err;
+  r = run_floorcue(maps + " --logs " + shell_quote(log) + " --methods xmcl -o " + shell_quote(tmp / "cmp"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("xmcl"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(tmp / "cmp" / "compare.json"));
+}
+
+}  // namespace
+}  // namespace floorcue
