@@ -8,6 +8,7 @@
 #include "core/common/atomic_write.hpp"
 #include "core/common/error.hpp"
 #include "core/common/json_text.hpp"
+#include "core/common/schema.hpp"
 #include "core/eval/report.hpp"
 
 namespace floorcue {
@@ -178,7 +179,10 @@ std::string comparison_markdown(const Comparison& c) {
 
 void write_comparison_report(const Comparison& c, const CompareOptions& options) {
   std::filesystem::create_directories(options.output_dir);
-  write_file_atomic(options.output_dir / "compare.json", dump_canonical(comparison_json(c, options)));
+  const Json doc = comparison_json(c, options);
+  const std::string text = dump_canonical(doc);
+  require_schema(doc, "compare-report.schema.json", (options.output_dir / "compare.json").string(), text);
+  write_file_atomic(options.output_dir / "compare.json", text);
   write_file_atomic(options.output_dir / "compare.md", comparison_markdown(c));
 }
 

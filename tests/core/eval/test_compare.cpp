@@ -3,6 +3,7 @@
 
 #include "core/common/atomic_write.hpp"
 #include "core/common/json_text.hpp"
+#include "core/common/schema.hpp"
 #include "core/eval/compare.hpp"
 #include "tests/core/eval/eval_test_world.hpp"
 
@@ -82,6 +83,7 @@ TEST(CompareMaps, SameMapTwiceIsNoChangeAndRoomsComeFromMapB) {
   EXPECT_EQ(c.methods[0].label, "mcl");
   write_comparison_report(c, o);
   const auto doc = parse_json(read_file(tmp / "cmp" / "compare.json"), "compare.json");
+  EXPECT_TRUE(schema_violations(doc, "compare-report.schema.json").empty());
   EXPECT_EQ(doc["verdict"], c.verdict);
   EXPECT_EQ(doc["rooms"][0]["label"], "hall (#1)");
   EXPECT_TRUE(fs::exists(tmp / "cmp" / "a" / "report.json"));
