@@ -135,17 +135,23 @@ Json evaluation_json(const EvaluationResult& result, const std::filesystem::path
   return j;
 }
 
-std::string evaluation_markdown(const EvaluationResult& r) {
-  std::ostringstream out;
+namespace {
+
+void markdown_intro(std::ostringstream& out, const EvaluationResult& r) {
+  const std::string mode =
+      r.localizer.initial_pose ? "tracking from the config's initial pose" : "global localization";
   out << "# Localization evaluation\n\n"
       << "Map `" << r.map << "`, " << r.logs.size() << " log(s), " << r.runs << " run(s) per log and method, "
       << r.localizer.particles << " particles, seeds " << r.localizer.seed << ".."
-      << r.localizer.seed + r.runs - 1 << ", global localization. Metrics of Sec. IV-B: converged within "
+      << r.localizer.seed + r.runs - 1 << ", " << mode << ". Metrics of Sec. IV-B: converged within "
       << r.metrics.max_translation_error_m << " m and " << format_number(r.metrics.max_yaw_error_rad, 4)
       << " rad; success = converged within the first " << 100 * r.metrics.convergence_deadline_fraction
       << "% of the log and diverged at most " << 100 * r.metrics.max_diverged_fraction
       << "% of the time after (docs/evaluation.md).\n\n";
+}
 
+// Tables III and IV: one row per log, one column per method.
+void markdown_per_log(std::ostringstream& out, const EvaluationResult& r) {
   out << "## Success rate per sequence (Table III)\n\n";
   header_row(out, "Sequence", r);
   for (size_t l = 0; l < r.logs.size(); ++l) {
@@ -163,10 +169,13 @@ std::string evaluation_markdown(const EvaluationResult& r) {
     }
     out << '\n';
   }
-  out << "\n## Methods (Table V)\n\n"
-      << "| Method | Hierarchy | Semantics | Success | ATE (# of stable sequences) | ATE (# of successful "
-         "runs) | "
-         "Convergence time |\n|---|---|---|---|---|---|---|\n";
+}
+
+// Table V: the ablation.
+void markdown_methods(std::ostringstream& out, const EvaluationResult& r) {
+  out << "\n## Methods (Table V)\n\n| Method | Hierarchy | Semantics | Success | ATE (# of stable sequences) "
+         "| "
+         "ATE (# of successful runs) | Convergence time |\n|---|---|---|---|---|---|---|\n";
   for (const Method m : r.methods) {
     const RunSummary s = summarize(select_runs(r, m));
     const StableAte st = stable_ate(r, m);
@@ -176,21 +185,33 @@ std::string evaluation_markdown(const EvaluationResult& r) {
         << ate_cell(s.mean_ate_m, s.mean_ate_rad) << " (" << s.successes << ") | "
         << format_number(s.mean_convergence_s, 1) << (s.mean_convergence_s ? " s" : "") << " |\n";
   }
+}
+
+void markdown_runs(std::ostringstream& out, const EvaluationResult& r) {
   out << "\n## Runs\n\n| Log | Method | Run | Seed | Success | Convergence (s) | ATE (m) | ATE (rad) | "
-         "Diverged | "
-         "Wall (s) |\n|---|---|---|---|---|---|---|---|---|---|\n";
+         "Diverged "
+         "| Wall (s) |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const EvaluatedRun& run : r.results) {
+    const RunMetrics& m = run.metrics;
     out << "| " << r.logs[run.log].name << " | " << to_string(run.method) << " | " << run.run << " | "
-        << run.seed << " | " << (run.metrics.success ? "yes" : "no") << " | "
-        << format_number(run.metrics.convergence_s, 2) << " | " << format_number(run.metrics.ate_m, 3)
-        << " | " << format_number(run.metrics.ate_rad, 3) << " | "
-        << format_number(100 * run.metrics.diverged_fraction, 2) << "% | " << format_number(run.wall_s, 2)
-        << " |\n";
+        << run.seed << " | " << (m.success ? "yes" : "no") << " | " << format_number(m.convergence_s, 2)
+        << " | " << format_number(m.ate_m, 3) << " | " << format_number(m.ate_rad, 3) << " | "
+        << format_number(100 * m.diverged_fraction, 2) << "% | " << format_number(run.wall_s, 2) << " |\n";
   }
   out << "\nRoom classifiers (hmcl, hsmcl):\n\n";
   for (const EvaluatedLog& l : r.logs) {
     out << "- " << l.name << ": " << (l.room_source.empty() ? "not used" : l.room_source) << '\n';
   }
+}
+
+}  // namespace
+
+std::string evaluation_markdown(const EvaluationResult& result) {
+  std::ostringstream out;
+  markdown_intro(out, result);
+  markdown_per_log(out, result);
+  markdown_methods(out, result);
+  markdown_runs(out, result);
   return out.str();
 }
 

@@ -141,6 +141,25 @@ void run_one(const Shared& s, EvaluatedRun& r) {
   r.metrics = evaluate_trajectory(r.estimate, log.truth.ground_truth, log.truth.span, s.options.metrics);
 }
 
+// Every (log, method, run) in report order, with its seed and trajectory file.
+std::vector<EvaluatedRun> plan_runs(const std::vector<EvaluatedLog>& logs, const EvaluationOptions& options) {
+  std::vector<EvaluatedRun> out;
+  for (size_t l = 0; l < logs.size(); ++l) {
+    for (const Method m : options.methods) {
+      for (int r = 0; r < options.runs; ++r) {
+        EvaluatedRun run;
+        run.log = l;
+        run.method = m;
+        run.run = r;
+        run.seed = options.localizer.seed + static_cast<uint64_t>(r);
+        run.tum = options.runs_dir / (logs[l].name + "-" + to_string(m) + "-" + std::to_string(r) + ".tum");
+        out.push_back(std::move(run));
+      }
+    }
+  }
+  return out;
+}
+
 // Runs jobs [0, n) over `threads` workers; the first error stops the others and is rethrown.
 void parallel_for(size_t n, int threads, const std::function<void(size_t)>& job) {
   std::atomic<size_t> next{0};
@@ -185,6 +204,7 @@ EvaluationResult run_evaluation(const SemanticMap& map, const std::filesystem::p
                                 const std::vector<std::filesystem::path>& logs,
                                 const EvaluationOptions& options) {
   if (options.runs < 1) throw Error("the number of runs must be at least 1");
+  if (options.runs_dir.empty()) throw Error("no folder for the estimated trajectories (runs_dir)");
   if (options.methods.empty()) throw Error("no method to evaluate");
   if (options.level >= map.levels.size())
     throw Error("the map has no level " + std::to_string(options.level));
@@ -202,23 +222,9 @@ EvaluationResult run_evaluation(const SemanticMap& map, const std::filesystem::p
   if (any_method(options, uses_semantics)) visibility = shared_visibility(map, map_path, options);
   std::vector<RoomClassifier> rooms;
   if (any_method(options, uses_rooms)) rooms = room_classifiers(map, result.logs, options);
-  if (rooms.size() == 1 && result.logs.size() > 1) rooms.resize(result.logs.size(), rooms[0]);
 
   std::filesystem::create_directories(options.runs_dir);
-  for (size_t l = 0; l < result.logs.size(); ++l) {
-    for (const Method m : options.methods) {
-      for (int r = 0; r < options.runs; ++r) {
-        EvaluatedRun run;
-        run.log = l;
-        run.method = m;
-        run.run = r;
-        run.seed = options.localizer.seed + static_cast<uint64_t>(r);
-        run.tum =
-            options.runs_dir / (result.logs[l].name + "-" + to_string(m) + "-" + std::to_string(r) + ".tum");
-        result.results.push_back(std::move(run));
-      }
-    }
-  }
+  result.results = plan_runs(result.logs, options);
   const Shared shared{map, options, result.logs, visibility ? &*visibility : nullptr, rooms};
   const int threads = options.threads > 0
                           ? options.threads
