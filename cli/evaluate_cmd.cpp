@@ -52,8 +52,9 @@ void print_metrics(const RunMetrics& m, const std::string& estimate, const std::
 }
 
 int run_score_estimate(const EvaluateOptions& o) {
-  if (o.inputs.size() != 1)
+  if (o.inputs.size() != 1) {
     throw Error("--estimate scores one trajectory against one LOG: give exactly one log");
+  }
   const LogTruth truth = read_log_truth(o.inputs[0]);
   const std::vector<StampedPose> est = read_tum(o.estimate);
   const RunMetrics m = evaluate_trajectory(est, truth.ground_truth, truth.span);
@@ -138,8 +139,9 @@ void add_evaluation_flags(CLI::App& sub, EvaluationFlags& f, bool with_seed) {
   sub.add_option("--methods", f.methods, "Comma-separated: mcl, hmcl, smcl, hsmcl (default: all four)");
   sub.add_option("--runs", f.runs, "Runs per log and method, run r with seed S + r (default 5)");
   f.particles_opt = sub.add_option("--particles", f.particles, "Particles (default: the config's, 10000)");
-  if (with_seed)
+  if (with_seed) {
     f.seed_opt = sub.add_option("--seed", f.seed, "Seed S of the first run (default: the config's, 1)");
+  }
   sub.add_option("--threads", f.threads,
                  "Runs in parallel (default: all cores); results do not depend on it");
   sub.add_option("--config", f.config, "localizer.json (schemas/localizer-config.schema.json)");

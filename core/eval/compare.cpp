@@ -49,10 +49,12 @@ ComparisonRow row(const std::string& label, const std::vector<const EvaluatedRun
 
 std::vector<ComparisonRow> room_rows(const Comparison& c, const SemanticMap& map_b) {
   std::map<std::string, std::pair<std::vector<const EvaluatedRun*>, std::vector<const EvaluatedRun*>>> groups;
-  for (const EvaluatedRun& r : c.a.results)
+  for (const EvaluatedRun& r : c.a.results) {
     groups[room_label(map_b, c.b.level, r.metrics)].first.push_back(&r);
-  for (const EvaluatedRun& r : c.b.results)
+  }
+  for (const EvaluatedRun& r : c.b.results) {
     groups[room_label(map_b, c.b.level, r.metrics)].second.push_back(&r);
+  }
   std::vector<ComparisonRow> out;
   for (const auto& [label, runs] : groups) {
     if (label != kNoRoom && label != kNeverConverged) out.push_back(row(label, runs.first, runs.second));
@@ -131,8 +133,9 @@ Comparison compare_maps(const MapUnderTest& map_a, const MapUnderTest& map_b,
   write_evaluation_report(c.b, *map_b.map, options.output_dir / "b");
 
   c.overall = row("all runs", select_runs(c.a), select_runs(c.b));
-  for (const Method m : c.a.methods)
+  for (const Method m : c.a.methods) {
     c.methods.push_back(row(to_string(m), select_runs(c.a, m), select_runs(c.b, m)));
+  }
   c.rooms = room_rows(c, *map_b.map);
   c.verdict = comparison_verdict(c.overall, options);
   return c;

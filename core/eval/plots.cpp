@@ -79,8 +79,9 @@ void draw_axes(Canvas& canvas, const Chart& c, const std::string& x_label, const
   const cv::Rect area = canvas.map_area_px();
   const TextStyle label{
       .font_scale = 0.45, .color = kAxisColor, .h_align = HAlign::kCenter, .v_align = VAlign::kTop};
-  if (!x_label.empty())
+  if (!x_label.empty()) {
     canvas.text_px({area.x + area.width / 2.0, area.y + area.height + 24.0}, x_label, label);
+  }
   TextStyle yl = label;
   yl.h_align = HAlign::kLeft;
   yl.v_align = VAlign::kBaseline;
@@ -130,8 +131,9 @@ cv::Mat plot_trajectories(const SemanticMap& map, const EvaluationResult& result
   }
   // The truth last and thin, so that estimates along it do not hide it.
   std::vector<Point2> truth;
-  for (const GroundTruthRecord& g : result.logs[log].truth.ground_truth)
+  for (const GroundTruthRecord& g : result.logs[log].truth.ground_truth) {
     truth.emplace_back(g.pose.x_m, g.pose.y_m);
+  }
   canvas.polyline(truth, with_alpha(kTruthColor), 1);
   draw_map_annotations(canvas, title, legend, o);
   return canvas.image().clone();
@@ -153,8 +155,9 @@ cv::Mat plot_errors(const EvaluationResult& result, size_t log) {
   const double t1 = std::max(l.truth.span.end_s, t0 + 1e-3);
   const Chart c{t0, t1, 0.0, top_m, 720, 300};
   Legend legend{{LegendSection{"", {}}}};
-  for (const auto& [m, errors] : series)
+  for (const auto& [m, errors] : series) {
     legend.sections[0].entries.push_back(line_entry(to_string(m), method_color(m)));
+  }
   char radius[64];
   std::snprintf(radius, sizeof radius, "%.2f m radius", result.metrics.max_translation_error_m);
   legend.sections[0].entries.push_back(line_entry(radius, kThresholdColor));

@@ -206,8 +206,9 @@ EvaluationResult run_evaluation(const SemanticMap& map, const std::filesystem::p
   if (options.runs < 1) throw Error("the number of runs must be at least 1");
   if (options.runs_dir.empty()) throw Error("no folder for the estimated trajectories (runs_dir)");
   if (options.methods.empty()) throw Error("no method to evaluate");
-  if (options.level >= map.levels.size())
+  if (options.level >= map.levels.size()) {
     throw Error("the map has no level " + std::to_string(options.level));
+  }
   EvaluationResult result;
   result.map = map_path.string();
   result.level = options.level;
