@@ -66,7 +66,8 @@ int run_layers(const CadCmdOptions& o) {
             << "entities\n";
   for (const auto& l : j["layers"]) {
     std::string kinds;
-    for (const auto& [type, n] : l["entities"].items()) kinds += (kinds.empty() ? "" : ", ") + type + " " + n.dump();
+    for (const auto& [type, n] : l["entities"].items())
+      kinds += (kinds.empty() ? "" : ", ") + type + " " + n.dump();
     std::cout << std::left << std::setw(28) << l["name"].get<std::string>() << std::setw(9)
               << l["role"].get<std::string>() << std::setw(8) << l["count"].get<int>() << kinds << "\n";
   }
@@ -74,7 +75,9 @@ int run_layers(const CadCmdOptions& o) {
   return kExitOk;
 }
 
-int run_import(const CadCmdOptions& o) { return run_new_from_cad(o.input, o.output, o.force, o.flags, o.preview); }
+int run_import(const CadCmdOptions& o) {
+  return run_new_from_cad(o.input, o.output, o.force, o.flags, o.preview);
+}
 
 int run_reimport(const CadCmdOptions& o) {
   const SemanticMap map = load_semantic_map(o.input);
@@ -103,21 +106,23 @@ void add_cad_layer_flags(CLI::App& sub, CadOptionFlags& f) {
     for (const std::string& p : v) s += (s.empty() ? "" : ",") + p;
     return s;
   };
-  sub.add_option("--wall-layers", f.wall_layers, "Layers holding walls, comma-separated globs (default " +
-                                                     joined(d.walls) + ")");
+  sub.add_option("--wall-layers", f.wall_layers,
+                 "Layers holding walls, comma-separated globs (default " + joined(d.walls) + ")");
   sub.add_option("--door-layers", f.door_layers, "Layers holding doors (default " + joined(d.doors) + ")");
   sub.add_option("--label-layers", f.label_layers,
                  "Layers holding room labels, TEXT/MTEXT (default " + joined(d.labels) + ")");
-  sub.add_option("--ignore-layers", f.ignored_layers,
-                 "Layers that are never walls, doors or labels (default " + joined(d.ignored) + "; - for none)");
+  sub.add_option(
+      "--ignore-layers", f.ignored_layers,
+      "Layers that are never walls, doors or labels (default " + joined(d.ignored) + "; - for none)");
 }
 
 void add_cad_option_flags(CLI::App& sub, CadOptionFlags& f) {
   sub.add_option("--resolution", f.resolution_m_per_px, "Floor plan cell size in metres (default 0.05)")
       ->check(CLI::PositiveNumber);
-  sub.add_option("--units", f.units,
-                 "Drawing unit: auto (the drawing's $INSUNITS), mm, cm, dm, m, in, ft (an explicit unit wins over "
-                 "$INSUNITS)");
+  sub.add_option(
+      "--units", f.units,
+      "Drawing unit: auto (the drawing's $INSUNITS), mm, cm, dm, m, in, ft (an explicit unit wins over "
+      "$INSUNITS)");
   add_cad_layer_flags(sub, f);
   sub.add_option("--door-blocks", f.door_blocks, "Block names that are doors on any layer (default *DOOR*)");
   sub.add_option("--blocks", f.block_classes_file,
@@ -126,10 +131,11 @@ void add_cad_option_flags(CLI::App& sub, CadOptionFlags& f) {
 
 bool is_cad_drawing_path(const std::string& path) { return !cad_format_for(path).empty(); }
 
-int run_new_from_cad(const std::string& drawing, const std::string& output, bool force, const CadOptionFlags& flags,
-                     const std::string& preview) {
+int run_new_from_cad(const std::string& drawing, const std::string& output, bool force,
+                     const CadOptionFlags& flags, const std::string& preview) {
   if (std::filesystem::exists(output) && !force) {
-    throw Error("the map already exists; pass --force to replace it (or use `floorcue cad reimport`)", {output});
+    throw Error("the map already exists; pass --force to replace it (or use `floorcue cad reimport`)",
+                {output});
   }
   CadImportOptions options = import_options_from_flags(flags, CadImportOptions{});
   options.map_path = output;
@@ -158,30 +164,36 @@ void register_cad(CLI::App& app, Runner& run) {
                                        "support, GDAL was not found when it was built)");
   cad->require_subcommand(1);
 
-  CLI::App* layers = cad->add_subcommand("layers", "List a drawing's layers: entity counts and types, and the "
-                                                   "role each gets (walls, doors, labels, ignored)");
+  CLI::App* layers = cad->add_subcommand("layers",
+                                         "List a drawing's layers: entity counts and types, and the "
+                                         "role each gets (walls, doors, labels, ignored)");
   layers->add_option("drawing", o->input, "A .dxf, .dwg or .svg drawing")->required();
   layers->add_flag("--json", o->json, "Print one JSON object instead of a table");
   add_cad_layer_flags(*layers, o->flags);
   layers->callback([o, &run] { run = [o] { return run_layers(*o); }; });
 
-  CLI::App* import = cad->add_subcommand("import", "Make a new map from a drawing: walls as the floor plan, "
-                                                   "rooms named from labels, doors and fixtures as objects");
+  CLI::App* import = cad->add_subcommand("import",
+                                         "Make a new map from a drawing: walls as the floor plan, "
+                                         "rooms named from labels, doors and fixtures as objects");
   import->add_option("drawing", o->input, "A .dxf, .dwg or .svg drawing")->required();
   import->add_option("-o,--output", o->output, "The map to write (NAME.floorcue.json; NAME.png beside it)")
       ->required();
   import->add_flag("--force", o->force, "Replace an existing map");
   add_import_flags(import, *o);
-  import->callback([o, &run] { run = [o] { return run_import(*o); }; });
+  import->callback([o, &run] { run = [o] { return run_import(*o);
+};
+}  // namespace
+);
 
-  CLI::App* reimport = cad->add_subcommand("reimport", "Update a map from its (changed) drawing, keeping your "
-                                                       "objects, room names and categories");
-  reimport->add_option("map", o->input, "A map made by `floorcue cad import` (NAME.floorcue.json)")->required();
-  reimport->add_option("--drawing", o->drawing, "Read this drawing instead of the recorded one");
-  reimport->add_option("-o,--output", o->output, "Write the result here instead of replacing the map");
-  add_import_flags(reimport, *o);
-  reimport->callback([o, &run] { run = [o] { return run_reimport(*o); }; });
-}
+CLI::App* reimport = cad->add_subcommand("reimport",
+                                         "Update a map from its (changed) drawing, keeping your "
+                                         "objects, room names and categories");
+reimport->add_option("map", o->input, "A map made by `floorcue cad import` (NAME.floorcue.json)")->required();
+reimport->add_option("--drawing", o->drawing, "Read this drawing instead of the recorded one");
+reimport->add_option("-o,--output", o->output, "Write the result here instead of replacing the map");
+add_import_flags(reimport, *o);
+reimport->callback([o, &run] { run = [o] { return run_reimport(*o); }; });
+}  // namespace floorcue::cli
 
 }  // namespace
 

@@ -21,7 +21,7 @@ void add_cad_layer_flags(CLI::App& sub, CadOptionFlags& flags);
 
 // `floorcue new PLAN.dxf -o MAP.floorcue.json`: imports the drawing and writes the map and its
 // floor plan image; refuses to replace an existing map unless `force`. Returns the exit code.
-int run_new_from_cad(const std::string& drawing, const std::string& output, bool force, const CadOptionFlags& flags,
-                     const std::string& preview = "");
+int run_new_from_cad(const std::string& drawing, const std::string& output, bool force,
+                     const CadOptionFlags& flags, const std::string& preview = "");
 
 }  // namespace floorcue::cli

@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/evaluate_cmd.hpp"
+#include "cli/map_input.hpp"
 #include "core/common/error.hpp"
 #include "core/eval/compare.hpp"
 #include "core/eval/report.hpp"
@@ -54,8 +55,8 @@ int run_compare(const CompareCmdOptions& o) {
   // ---- --simulate N --seed K goes here (core/sim, the lead's): simulate N logs on MAP_B into
   // REPORT_DIR/simulated/ and append their paths to `logs`; compare_maps takes any log list.
   if (logs.empty()) throw Error("compare needs --logs LOG...");
-  const SemanticMap a = load_evaluation_map(o.map_a);
-  const SemanticMap b = load_evaluation_map(o.map_b);
+  const SemanticMap a = load_localization_map(o.map_a);
+  const SemanticMap b = load_localization_map(o.map_b);
   CompareOptions options;
   options.output_dir = o.output;
   options.evaluation = evaluation_options(o.flags, b, {});

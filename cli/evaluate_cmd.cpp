@@ -15,7 +15,6 @@
 #include "core/eval/log_truth.hpp"
 #include "core/eval/report.hpp"
 #include "core/eval/summary.hpp"
-#include "core/localization/localization_map.hpp"
 #include "core/log/tum_trajectory.hpp"
 
 namespace floorcue::cli {
@@ -29,14 +28,6 @@ struct EvaluateOptions {
   std::string output;
   EvaluationFlags flags;
 };
-
-size_t level_index(const SemanticMap& map, const std::string& level) {
-  if (level.empty()) return 0;
-  for (size_t i = 0; i < map.levels.size(); ++i) {
-    if (map.levels[i].id == level) return i;
-  }
-  throw Error("the map has no level \"" + level + "\"");
-}
 
 void print_metrics(const RunMetrics& m, const std::string& estimate, const std::string& log) {
   std::printf("estimate:        %s (%zu poses within the ground truth's time span)\n", estimate.c_str(),
@@ -92,7 +83,7 @@ int run_evaluate(const EvaluateOptions& o) {
   if (o.inputs.size() < 2) throw Error("evaluate needs MAP LOG... (or --estimate EST.tum LOG)");
   if (o.output.empty()) throw Error("evaluate MAP LOG... needs -o REPORT_DIR");
   const std::filesystem::path dir(o.output);
-  const SemanticMap map = load_evaluation_map(o.inputs[0]);
+  const SemanticMap map = load_localization_map(o.inputs[0]);
   const EvaluationOptions options = evaluation_options(o.flags, map, dir / "runs");
   const std::vector<std::filesystem::path> logs(o.inputs.begin() + 1, o.inputs.end());
   const EvaluationResult result = run_evaluation(map, o.inputs[0], logs, options);
@@ -171,14 +162,6 @@ EvaluationOptions evaluation_options(const EvaluationFlags& f, const SemanticMap
     o.on_note = [](const std::string& note) { std::cerr << note << "\n"; };
   }
   return o;
-}
-
-SemanticMap load_evaluation_map(const std::string& path) {
-  const std::filesystem::path p(path);
-  if (p.extension() == ".yaml" || p.extension() == ".yml") return semantic_map_from_map_server(p);
-  LoadedMap loaded = load_map_input(path);
-  print_import_warnings(loaded, std::cerr);
-  return std::move(loaded.map);
 }
 
 FLOORCUE_COMMAND(80, register_evaluate);

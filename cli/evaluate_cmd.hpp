@@ -34,7 +34,4 @@ void add_evaluation_flags(CLI::App& sub, EvaluationFlags& flags, bool with_seed 
 [[nodiscard]] EvaluationOptions evaluation_options(const EvaluationFlags& flags, const SemanticMap& map,
                                                    const std::filesystem::path& runs_dir);
 
-// A map as `floorcue localize` reads it: native, MAPhisto folder, or map_server YAML.
-[[nodiscard]] SemanticMap load_evaluation_map(const std::string& path);
-
 }  // namespace floorcue::cli

@@ -14,7 +14,6 @@
 #include "cli/map_input.hpp"
 #include "cli/progress_bar.hpp"
 #include "core/common/error.hpp"
-#include "core/localization/localization_map.hpp"
 #include "core/localization/replay.hpp"
 #include "core/visibility/visibility_cache.hpp"
 #include "core/visibility/visibility_map.hpp"
@@ -56,14 +55,6 @@ Pose2 parse_triple(const std::string& text, const char* option) {
     throw Error(std::string(option) + " expects three numbers A,B,C, not \"" + text + "\"");
   }
   return {v[0], v[1], v[2]};
-}
-
-SemanticMap load_map(const std::string& path) {
-  const std::filesystem::path p(path);
-  if (p.extension() == ".yaml" || p.extension() == ".yml") return semantic_map_from_map_server(p);
-  LoadedMap loaded = load_map_input(path);
-  print_import_warnings(loaded, std::cerr);
-  return std::move(loaded.map);
 }
 
 LocalizerConfig make_config(const LocalizeOptions& o) {
@@ -127,7 +118,7 @@ void print_summary(const ReplaySummary& s, const Localizer& loc, const LocalizeO
 int run_localize(const LocalizeOptions& o) {
   const LocalizerConfig config = make_config(o);
   if (!(o.every_s >= 0.0)) throw Error("--every must be a non-negative number of seconds");
-  const SemanticMap map = load_map(o.map);
+  const SemanticMap map = load_localization_map(o.map);
   const size_t level = level_index(map, o.level);
   std::optional<RoomClassifier> rooms;
   if (!o.rooms.empty()) rooms = load_room_classifier(o.rooms);

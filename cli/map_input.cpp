@@ -2,7 +2,10 @@
 
 #include <filesystem>
 
+#include <iostream>
+
 #include "core/common/error.hpp"
+#include "core/localization/localization_map.hpp"
 #include "core/map/maphisto.hpp"
 #include "core/map/native_format.hpp"
 
@@ -36,6 +39,14 @@ void print_import_warnings(const LoadedMap& loaded, std::ostream& out) {
     const std::string where = d.where.to_string();
     out << to_string(d.severity) << ": " << (where.empty() ? "" : where + ": ") << d.message << "\n";
   }
+}
+
+SemanticMap load_localization_map(const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.extension() == ".yaml" || p.extension() == ".yml") return semantic_map_from_map_server(p);
+  LoadedMap loaded = load_map_input(path);
+  print_import_warnings(loaded, std::cerr);
+  return std::move(loaded.map);
 }
 
 size_t level_index(const SemanticMap& map, const std::string& level) {

@@ -19,6 +19,10 @@ struct LoadedMap {
 [[nodiscard]] LoadedMap load_map_input(const std::string& path, bool load_images = true);
 void print_import_warnings(const LoadedMap& loaded, std::ostream& out);
 
+// A map to localize in: native, MAPhisto folder, or a plain map_server YAML (one level, no
+// rooms or objects). Import warnings go to stderr.
+[[nodiscard]] SemanticMap load_localization_map(const std::string& path);
+
 // The index of the level with id `level` (--level); "" = the first. Error when absent.
 [[nodiscard]] size_t level_index(const SemanticMap& map, const std::string& level);
 

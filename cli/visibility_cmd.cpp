@@ -48,8 +48,8 @@ int run_build(const VisibilityCmdOptions& o) {
     const VisibilityMap& v = levels.back();
     std::cout << "level " << v.level_id() << ": " << v.width_px() << " x " << v.height_px() << " cells, "
               << v.bins() << " bins, " << v.slots().slots() << " modelled classes, " << std::fixed
-              << std::setprecision(1) << static_cast<double>(v.memory_bytes()) / (1024.0 * 1024.0) << " MiB, built in "
-              << std::setprecision(3) << took.count() << " s\n";
+              << std::setprecision(1) << static_cast<double>(v.memory_bytes()) / (1024.0 * 1024.0)
+              << " MiB, built in " << std::setprecision(3) << took.count() << " s\n";
   }
   const std::filesystem::path out = output_path(o);
   save_visibility_cache(out, levels);
@@ -74,7 +74,8 @@ Point2 parse_point(const std::string& text) {
   double x = 0;
   double y = 0;
   char comma = 0;
-  if (!(in >> x >> comma >> y) || comma != ',' || !(in >> std::ws).eof() || !std::isfinite(x) || !std::isfinite(y)) {
+  if (!(in >> x >> comma >> y) || comma != ',' || !(in >> std::ws).eof() || !std::isfinite(x) ||
+      !std::isfinite(y)) {
     throw Error("--at wants X,Y in metres (e.g. 3.5,-2), got '" + text + "'");
   }
   return {x, y};
@@ -111,22 +112,26 @@ void add_config_options(CLI::App* sub, VisibilityCmdOptions& o) {
   sub->add_option("--bins", o.config.bins, "Bearing bins per cell (10 degrees each at 36)")
       ->check(CLI::Range(1, kMaxVisibilityBins))
       ->capture_default_str();
-  sub->add_option("--max-range", o.config.max_range_m, "Rays see no farther than this, metres (0 = unlimited)")
+  sub->add_option("--max-range", o.config.max_range_m,
+                  "Rays see no farther than this, metres (0 = unlimited)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  sub->add_option("--threads", o.config.threads, "Builder threads (0 = all cores; results do not depend on it)")
+  sub->add_option("--threads", o.config.threads,
+                  "Builder threads (0 = all cores; results do not depend on it)")
       ->check(CLI::NonNegativeNumber);
 }
 
 void register_visibility(CLI::App& app, Runner& run) {
   auto o = std::make_shared<VisibilityCmdOptions>();
   CLI::App* vis = app.add_subcommand(
-      "visibility", "Semantic visibility maps (which classes each free cell sees, in which bearings): build a "
-                    "cache file, check one against its map, draw one");
+      "visibility",
+      "Semantic visibility maps (which classes each free cell sees, in which bearings): build a "
+      "cache file, check one against its map, draw one");
   vis->require_subcommand(1);
   const char* map_help = "A map (NAME.floorcue.json) or a MAPhisto folder / floor.config";
 
-  CLI::App* build = vis->add_subcommand("build", "Build the visibility maps of every level and write the cache file");
+  CLI::App* build =
+      vis->add_subcommand("build", "Build the visibility maps of every level and write the cache file");
   build->add_option("map", o->map, map_help)->required();
   build->add_option("-o,--output", o->out, "Cache file to write (default: NAME.visibility beside the map)");
   add_config_options(build, *o);
