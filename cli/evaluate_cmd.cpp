@@ -15,6 +15,7 @@
 #include "core/eval/log_truth.hpp"
 #include "core/eval/report.hpp"
 #include "core/eval/summary.hpp"
+#include "core/localization/localization_map.hpp"
 #include "core/log/tum_trajectory.hpp"
 
 namespace floorcue::cli {

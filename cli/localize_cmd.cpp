@@ -14,6 +14,7 @@
 #include "cli/map_input.hpp"
 #include "cli/progress_bar.hpp"
 #include "core/common/error.hpp"
+#include "core/localization/localization_map.hpp"
 #include "core/localization/replay.hpp"
 #include "core/visibility/visibility_cache.hpp"
 #include "core/visibility/visibility_map.hpp"
