@@ -10,6 +10,7 @@
 #include "core/common/error.hpp"
 #include "core/eval/compare.hpp"
 #include "core/eval/report.hpp"
+#include "core/sim/simulator.hpp"
 
 namespace floorcue::cli {
 
@@ -21,9 +22,38 @@ struct CompareCmdOptions {
   std::vector<std::string> logs;
   std::string output;
   EvaluationFlags flags;
-  // --simulate N --seed K: reserved for the simulator (core/sim), see run_compare. The
-  // localizer's seeds come from --config (default 1) and are the same for both maps.
+  // Without logs: --simulate N logs of --duration S in the world --world (default MAP_B),
+  // seeds K, K+1, ... The localizer's seeds come from --config (default 1), the same for both maps.
+  int simulate = 0;
+  uint64_t sim_seed = 1;
+  double duration_s = 120.0;
+  std::string world;
 };
+
+// N logs of the robot driving through one world (a map standing for the true building, its
+// objects as mapped), so that both maps are judged against the same reality.
+std::vector<std::filesystem::path> simulate_logs(const CompareCmdOptions& o) {
+  const std::string world_path = o.world.empty() ? o.map_b : o.world;
+  const SemanticMap world = load_localization_map(world_path);
+  const std::filesystem::path dir = std::filesystem::path(o.output) / "simulated";
+  std::filesystem::create_directories(dir);
+  std::vector<std::filesystem::path> logs;
+  for (int i = 0; i < o.simulate; ++i) {
+    sim::SimulationConfig c;
+    c.world = sim::WorldConfig::for_true_map();
+    c.seed = o.sim_seed + static_cast<uint64_t>(i);
+    c.duration_s = o.duration_s;
+    c.level = level_index(world, o.flags.level);
+    const std::filesystem::path log = dir / ("sim-" + std::to_string(c.seed) + ".jsonl.gz");
+    const sim::SimulationSummary s = sim::simulate_to_file(world, c, log);
+    if (!o.flags.quiet) {
+      std::fprintf(stderr, "simulated %s: %.0f s, %.1f m in the world of %s\n", log.string().c_str(), s.duration_s,
+                   s.distance_m, world_path.c_str());
+    }
+    logs.push_back(log);
+  }
+  return logs;
+}
 
 std::string signed_text(double v, int decimals, const char* unit) {
   char buf[64];
@@ -52,9 +82,9 @@ void print_rows(const Comparison& c) {
 int run_compare(const CompareCmdOptions& o) {
   if (o.output.empty()) throw Error("compare needs -o REPORT_DIR");
   std::vector<std::filesystem::path> logs(o.logs.begin(), o.logs.end());
-  // ---- --simulate N --seed K goes here (core/sim, the lead's): simulate N logs on MAP_B into
-  // REPORT_DIR/simulated/ and append their paths to `logs`; compare_maps takes any log list.
-  if (logs.empty()) throw Error("compare needs --logs LOG...");
+  if (logs.empty() && o.simulate <= 0) throw Error("compare needs --logs LOG... or --simulate N");
+  if (!logs.empty() && o.simulate > 0) throw Error("give either --logs or --simulate, not both");
+  if (logs.empty()) logs = simulate_logs(o);
   const SemanticMap a = load_localization_map(o.map_a);
   const SemanticMap b = load_localization_map(o.map_b);
   CompareOptions options;
@@ -79,6 +109,13 @@ void register_compare(CLI::App& app, Runner& run) {
                   "The map to judge (e.g. after an edit); its rooms group the per-room rows")
       ->required();
   sub->add_option("--logs", o->logs, "Logs with ground truth, recorded on both maps' level");
+  sub->add_option("--simulate", o->simulate,
+                  "Without --logs: simulate N logs in one world (see --world) and localize those (docs/simulation.md)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--seed", o->sim_seed, "With --simulate: seed of the first simulated log (default 1)");
+  sub->add_option("--duration", o->duration_s, "With --simulate: seconds per log (default 120)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--world", o->world, "With --simulate: the map that stands for the true building (default MAP_B)");
   sub->add_option("-o,--output", o->output, "Report folder: compare.json, compare.md, a/ and b/ reports")
       ->required();
   add_evaluation_flags(*sub, o->flags, /*with_seed=*/false);  // --seed is the simulator's

@@ -79,16 +79,11 @@ LocalizerConfig make_config(const LocalizeOptions& o) {
 // written back when the folder is writable).
 BearingMasks load_visibility(const SemanticMap& map, size_t level, const LocalizerConfig& c,
                              const LocalizeOptions& o, const std::string& map_path) {
-  VisibilityConfig vc;
-  vc.bins = c.semantic.visibility_bins;
-  vc.threads = std::max(1, c.threads);
   const std::filesystem::path file =
       o.visibility.empty() ? default_visibility_cache_path(map_path) : std::filesystem::path(o.visibility);
-  const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : ".";
-  const bool writable = ::access(folder.c_str(), W_OK) == 0;
-  const CachedVisibility cached = load_or_build_visibility(map, vc, file, writable);
-  if (!o.quiet && !cached.from_cache) std::cerr << "visibility: built (" << cached.rebuilt_because << ")\n";
-  return bearing_masks_from(cached.levels.at(level), map.classes.size());
+  LocalizerVisibility v = load_localizer_visibility(map, level, c.semantic, file, c.threads);
+  if (!o.quiet && !v.from_cache) std::cerr << "visibility: built (" << v.rebuilt_because << ")\n";
+  return std::move(v.masks);
 }
 
 void print_summary(const ReplaySummary& s, const Localizer& loc, const LocalizeOptions& o) {

@@ -72,12 +72,7 @@ int run_simulate(const SimulateOptions& o) {
       // A map of the true world: its objects are where they really are.
       world_map = load_map_input(o.world);
       print_import_warnings(*world_map, std::cerr);
-      const sim::WorldConfig exact = sim::WorldConfig::exact();
-      config.world.furniture_shift_sigma_m = exact.furniture_shift_sigma_m;
-      config.world.wall_slide_sigma_m = exact.wall_slide_sigma_m;
-      config.world.size_error_sigma = exact.size_error_sigma;
-      config.world.missing_fraction = exact.missing_fraction;
-      config.world.unmapped_fraction = exact.unmapped_fraction;
+      config.world = sim::WorldConfig::for_true_map();
     }
   }
   const SemanticMap& world = world_map ? world_map->map : loaded.map;

@@ -1,7 +1,5 @@
 #include "core/eval/runner.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <exception>
@@ -35,16 +33,11 @@ bool any_method(const EvaluationOptions& o, bool (*pred)(Method)) {
 // written back when the cache's folder is writable), as `floorcue localize` does.
 BearingMasks shared_visibility(const SemanticMap& map, const std::filesystem::path& map_path,
                                const EvaluationOptions& o) {
-  VisibilityConfig vc;
-  vc.bins = o.localizer.semantic.visibility_bins;
-  vc.threads = o.threads;
   const std::filesystem::path file =
       o.visibility_file.empty() ? default_visibility_cache_path(map_path) : o.visibility_file;
-  const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : ".";
-  const bool writable = ::access(folder.c_str(), W_OK) == 0;
-  const CachedVisibility cached = load_or_build_visibility(map, vc, file, writable);
-  if (!cached.from_cache) note(o, "visibility: built (" + cached.rebuilt_because + ")");
-  return bearing_masks_from(cached.levels.at(o.level), map.classes.size());
+  LocalizerVisibility v = load_localizer_visibility(map, o.level, o.localizer.semantic, file, o.threads);
+  if (!v.from_cache) note(o, "visibility: built (" + v.rebuilt_because + ")");
+  return std::move(v.masks);
 }
 
 // A classifier without samples: hmcl / hsmcl then find it unsure and initialise uniformly.

@@ -44,15 +44,19 @@ struct UpdateSection {
 
 struct LidarSection {
   BeamEndConfig beam_end;
-  size_t max_beams = 100;          // beams per update after merging, evenly subsampled
-  bool mask_dynamic = true;        // dynamic detections mask beams (methods with semantics)
-  double mask_max_age_s = 0.5;     // a detection older than this at scan time masks nothing
+  size_t max_beams = 100;       // beams per update after merging, evenly subsampled
+  bool mask_dynamic = true;     // dynamic detections mask beams (methods with semantics)
+  double mask_max_age_s = 0.5;  // a detection older than this at scan time masks nothing
 };
 
 struct SemanticSection {
   SemanticConfig model;
   DetectionConfig detections;
   int visibility_bins = 36;  // bearing bins of the visibility map (the paper's code: 36)
+  // Rays cast per bin, spread over its sector: a bin is visible when any of them sees the
+  // class. The paper's code casts 1, so that an object narrower than the gap between two
+  // rays (0.52 m at 3 m for 36 bins) is invisible from cells that see it (docs/localizer.md).
+  int rays_per_bin = 3;
 };
 
 struct ResamplingSection {

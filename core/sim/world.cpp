@@ -190,6 +190,17 @@ WorldConfig WorldConfig::exact() {
   return c;
 }
 
+WorldConfig WorldConfig::for_true_map() {
+  WorldConfig c;
+  const WorldConfig e = exact();
+  c.furniture_shift_sigma_m = e.furniture_shift_sigma_m;
+  c.wall_slide_sigma_m = e.wall_slide_sigma_m;
+  c.size_error_sigma = e.size_error_sigma;
+  c.missing_fraction = e.missing_fraction;
+  c.unmapped_fraction = e.unmapped_fraction;
+  return c;
+}
+
 LidarProfile WorldConfig::profile(const std::string& class_name) const {
   const auto it = profiles.find(class_name);
   return it == profiles.end() ? LidarProfile::kSolid : it->second;

@@ -41,6 +41,9 @@ struct WorldConfig {
   [[nodiscard]] static std::map<std::string, LidarProfile> default_profiles();
   // No difference between map and world: objects as mapped, no clutter, no people.
   [[nodiscard]] static WorldConfig exact();
+  // For a map that stands for the true world: its objects as mapped, but closed doors,
+  // clutter and people as by default.
+  [[nodiscard]] static WorldConfig for_true_map();
   [[nodiscard]] LidarProfile profile(const std::string& class_name) const;
 };
 

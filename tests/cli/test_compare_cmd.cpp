@@ -47,6 +47,32 @@ TEST(CompareCmd, SameGeometryTwiceIsNoSignificantChange) {
   EXPECT_TRUE(fs::exists(tmp / "cmp" / "b" / "success.png"));
 }
 
+// Without logs, both maps are judged on logs simulated in one world (MAP_B's): the office
+// whose objects tell its two identical rooms apart localizes better with smcl than the same
+// floor plan with doors only. Same seeds, same verdict.
+TEST(CompareCmd, SimulatedLogsJudgeBothMapsAgainstOneWorld) {
+  TempDir tmp;
+  const fs::path b = test::write_office_map(tmp.path());
+  SemanticMap bare = load_semantic_map(b);
+  std::erase_if(bare.levels[0].objects, [](const Object& o) { return o.class_name != "door"; });
+  const fs::path a = tmp / "bare.floorcue.json";
+  save_semantic_map(bare, a);
+  const std::string cmd = "compare " + shell_quote(a) + " " + shell_quote(b) +
+                          " --simulate 3 --seed 5 --duration 40 --methods smcl --runs 2 --particles 1000 -q -o ";
+  const auto r = run_floorcue(cmd + shell_quote(tmp / "cmp"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (int seed : {5, 6, 7}) {
+    EXPECT_TRUE(fs::exists(tmp / "cmp" / "simulated" / ("sim-" + std::to_string(seed) + ".jsonl.gz"))) << seed;
+  }
+  const auto doc = parse_json(test::read_text(tmp / "cmp" / "compare.json"), "compare.json");
+  EXPECT_EQ(doc["overall"]["a"]["runs"], 6);
+  EXPECT_GT(doc["overall"]["change"]["success_pp"].get<double>(), 0.0) << r.out;
+  EXPECT_NE(r.out.find("MAP_B localizes better"), std::string::npos) << r.out;
+  const auto again = run_floorcue(cmd + shell_quote(tmp / "cmp2"));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(test::read_text(tmp / "cmp2" / "compare.json"), test::read_text(tmp / "cmp" / "compare.json"));
+}
+
 TEST(CompareCmd, BadInputIsAClearErrorWithExitTwo) {
   TempDir tmp;
   const fs::path a = test::write_office_map(tmp.path());
@@ -55,6 +81,9 @@ TEST(CompareCmd, BadInputIsAClearErrorWithExitTwo) {
   auto r = run_floorcue(maps + " --methods mcl -o " + shell_quote(tmp / "cmp"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--logs"), std::string::npos) << r.err;
+  r = run_floorcue(maps + " --logs " + shell_quote(log) + " --simulate 2 --methods mcl -o " + shell_quote(tmp / "cmp"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("not both"), std::string::npos) << r.err;
   r = run_floorcue("compare " + shell_quote(a) + " " + shell_quote(tmp / "nope.floorcue.json") + " --logs " +
                    shell_quote(log) + " --methods mcl -o " + shell_quote(tmp / "cmp"));
   EXPECT_EQ(r.exit_code, 2);
