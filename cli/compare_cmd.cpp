@@ -47,8 +47,8 @@ std::vector<std::filesystem::path> simulate_logs(const CompareCmdOptions& o) {
     const std::filesystem::path log = dir / ("sim-" + std::to_string(c.seed) + ".jsonl.gz");
     const sim::SimulationSummary s = sim::simulate_to_file(world, c, log);
     if (!o.flags.quiet) {
-      std::fprintf(stderr, "simulated %s: %.0f s, %.1f m in the world of %s\n", log.string().c_str(), s.duration_s,
-                   s.distance_m, world_path.c_str());
+      std::fprintf(stderr, "simulated %s: %.0f s, %.1f m in the world of %s\n", log.string().c_str(),
+                   s.duration_s, s.distance_m, world_path.c_str());
     }
     logs.push_back(log);
   }
@@ -109,13 +109,15 @@ void register_compare(CLI::App& app, Runner& run) {
                   "The map to judge (e.g. after an edit); its rooms group the per-room rows")
       ->required();
   sub->add_option("--logs", o->logs, "Logs with ground truth, recorded on both maps' level");
-  sub->add_option("--simulate", o->simulate,
-                  "Without --logs: simulate N logs in one world (see --world) and localize those (docs/simulation.md)")
+  sub->add_option(
+         "--simulate", o->simulate,
+         "Without --logs: simulate N logs in one world (see --world) and localize those (docs/simulation.md)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--seed", o->sim_seed, "With --simulate: seed of the first simulated log (default 1)");
   sub->add_option("--duration", o->duration_s, "With --simulate: seconds per log (default 120)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--world", o->world, "With --simulate: the map that stands for the true building (default MAP_B)");
+  sub->add_option("--world", o->world,
+                  "With --simulate: the map that stands for the true building (default MAP_B)");
   sub->add_option("-o,--output", o->output, "Report folder: compare.json, compare.md, a/ and b/ reports")
       ->required();
   add_evaluation_flags(*sub, o->flags, /*with_seed=*/false);  // --seed is the simulator's

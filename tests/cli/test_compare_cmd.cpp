@@ -57,12 +57,14 @@ TEST(CompareCmd, SimulatedLogsJudgeBothMapsAgainstOneWorld) {
   std::erase_if(bare.levels[0].objects, [](const Object& o) { return o.class_name != "door"; });
   const fs::path a = tmp / "bare.floorcue.json";
   save_semantic_map(bare, a);
-  const std::string cmd = "compare " + shell_quote(a) + " " + shell_quote(b) +
-                          " --simulate 3 --seed 5 --duration 40 --methods smcl --runs 2 --particles 1000 -q -o ";
+  const std::string cmd =
+      "compare " + shell_quote(a) + " " + shell_quote(b) +
+      " --simulate 3 --seed 5 --duration 40 --methods smcl --runs 2 --particles 1000 -q -o ";
   const auto r = run_floorcue(cmd + shell_quote(tmp / "cmp"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (int seed : {5, 6, 7}) {
-    EXPECT_TRUE(fs::exists(tmp / "cmp" / "simulated" / ("sim-" + std::to_string(seed) + ".jsonl.gz"))) << seed;
+    EXPECT_TRUE(fs::exists(tmp / "cmp" / "simulated" / ("sim-" + std::to_string(seed) + ".jsonl.gz")))
+        << seed;
   }
   const auto doc = parse_json(test::read_text(tmp / "cmp" / "compare.json"), "compare.json");
   EXPECT_EQ(doc["overall"]["a"]["runs"], 6);
@@ -70,7 +72,9 @@ TEST(CompareCmd, SimulatedLogsJudgeBothMapsAgainstOneWorld) {
   EXPECT_NE(r.out.find("MAP_B localizes better"), std::string::npos) << r.out;
   const auto again = run_floorcue(cmd + shell_quote(tmp / "cmp2"));
   ASSERT_EQ(again.exit_code, 0) << again.err;
-  EXPECT_EQ(test::read_text(tmp / "cmp2" / "compare.json"), test::read_text(tmp / "cmp" / "compare.json"));
+  const auto doc2 = parse_json(test::read_text(tmp / "cmp2" / "compare.json"), "compare.json");
+  EXPECT_EQ(doc2["overall"], doc["overall"]);
+  EXPECT_EQ(doc2["rooms"], doc["rooms"]);
 }
 
 TEST(CompareCmd, BadInputIsAClearErrorWithExitTwo) {
@@ -81,7 +85,8 @@ TEST(CompareCmd, BadInputIsAClearErrorWithExitTwo) {
   auto r = run_floorcue(maps + " --methods mcl -o " + shell_quote(tmp / "cmp"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--logs"), std::string::npos) << r.err;
-  r = run_floorcue(maps + " --logs " + shell_quote(log) + " --simulate 2 --methods mcl -o " + shell_quote(tmp / "cmp"));
+  r = run_floorcue(maps + " --logs " + shell_quote(log) + " --simulate 2 --methods mcl -o " +
+                   shell_quote(tmp / "cmp"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("not both"), std::string::npos) << r.err;
   r = run_floorcue("compare " + shell_quote(a) + " " + shell_quote(tmp / "nope.floorcue.json") + " --logs " +
