@@ -128,7 +128,9 @@ void register_simulate(CLI::App& app, Runner& run) {
          "Visit N random places in random rooms (default 10); more are added until --duration is filled")
       ->check(CLI::NonNegativeNumber)
       ->excludes(route);
-  sub->add_option("--start", o->start, "X,Y: where a random route starts (default: a random place)")
+  sub->add_option("--start", o->start,
+                  "X,Y: where a random route starts, or the nearest place within 2 m where the robot fits "
+                  "(default: random)")
       ->excludes(route);
   sub->add_option("--duration", o->duration_s, "Seconds of log (default 120); a --route may end earlier");
   sub->add_option("--seed", o->seed, "Random seed (default 1): same inputs and seed, same log");

@@ -71,6 +71,27 @@ bool RoutePlanner::drivable(const Point2& p) const {
   return i >= 0 && component_[static_cast<size_t>(i)] >= 0;
 }
 
+std::optional<Point2> RoutePlanner::nearest_drivable(const Point2& p, double max_distance_m) const {
+  if (drivable(p)) return p;
+  const Eigen::Vector2i c = grid_.world_to_cell(p);
+  const int reach = static_cast<int>(std::ceil(max_distance_m / grid_.resolution_m_per_px()));
+  std::optional<Point2> best;
+  double best_d = max_distance_m;
+  for (int dr = -reach; dr <= reach; ++dr) {
+    for (int dc = -reach; dc <= reach; ++dc) {
+      if (!grid_.contains(c.x() + dc, c.y() + dr)) continue;
+      if (component_[grid_.index(c.x() + dc, c.y() + dr)] < 0) continue;
+      const Point2 q = grid_.cell_center(c.x() + dc, c.y() + dr);
+      const double d = (q - p).norm();
+      if (d <= best_d) {  // ties: the first in row-major order, so the choice is deterministic
+        if (!best || d < best_d) best = q;
+        best_d = d;
+      }
+    }
+  }
+  return best;
+}
+
 bool RoutePlanner::segment_drivable(const Point2& a, const Point2& b) const {
   const double len = (b - a).norm();
   const double step = grid_.resolution_m_per_px() / 2;

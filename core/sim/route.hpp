@@ -20,6 +20,8 @@ class RoutePlanner {
   RoutePlanner(const OccupancyGrid& grid, double radius_m);
 
   [[nodiscard]] bool drivable(const Point2& p) const;
+  // The centre of the drivable cell nearest to `p` within `max_distance_m`, or none.
+  [[nodiscard]] std::optional<Point2> nearest_drivable(const Point2& p, double max_distance_m) const;
   // Waypoints from `from` to `to` (both included), or none when `to` cannot be reached.
   [[nodiscard]] std::optional<std::vector<Point2>> plan(const Point2& from, const Point2& to) const;
   // A drivable point: in a random room of `level` (when it has rooms) and connected to

@@ -245,16 +245,17 @@ SimulationSummary simulate(const SemanticMap& world_map, const SimulationConfig&
       path.insert(path.end(), leg->begin() + 1, leg->end());
     }
   } else {
+    // A given start moves to the nearest place where the robot fits in this world (furniture
+    // and clutter differ from the map), up to 2 m away.
     const std::optional<Point2> start =
-        config.start ? config.start : planner.random_point(route_rng, level, std::nullopt, std::nullopt);
+        config.start ? planner.nearest_drivable(*config.start, 2.0)
+                     : planner.random_point(route_rng, level, std::nullopt, std::nullopt);
     if (!start) {
-      throw Error("the map has no free space where the robot fits (radius " + std::to_string(rig.radius_m) +
-                  " m)");
-    }
-    if (!planner.drivable(*start)) {
-      throw Error("the start (" + std::to_string(start->x()) + ", " + std::to_string(start->y()) +
-                  ") is not where the robot fits (closer than " + std::to_string(rig.radius_m) +
-                  " m to an obstacle, or outside the free space)");
+      throw Error(config.start ? "no place within 2 m of the start (" + std::to_string(config.start->x()) +
+                                     ", " + std::to_string(config.start->y()) +
+                                     ") where the robot fits (radius " + std::to_string(rig.radius_m) + " m)"
+                               : "the map has no free space where the robot fits (radius " +
+                                     std::to_string(rig.radius_m) + " m)");
     }
     path.push_back(*start);
     start_yaw = route_rng.uniform(-std::numbers::pi, std::numbers::pi);

@@ -275,5 +275,22 @@ TEST(Simulator, UnreachableOrBlockedWaypointsAreClearErrors) {
   }
 }
 
+TEST(Simulator, AStartWhereTheRobotDoesNotFitMovesToTheNearestPlaceThatFits) {
+  const SemanticMap map = test::make_office_map();
+  SimulationConfig c = perfect(5.0);
+  c.start = Point2(4.0, 5.0);  // in the wall between offices A and B
+  const Recorded rec = run(map, c);
+  const Pose2 first = truth_at(rec.records, 0.0);
+  EXPECT_LT(std::hypot(first.x_m - 4.0, first.y_m - 5.0), 0.5);
+  EXPECT_GT(std::hypot(first.x_m - 4.0, first.y_m - 5.0), 0.3);  // the robot's radius from the wall
+  c.start = Point2(30.0, 30.0);                                  // off the map
+  try {
+    (void)run(map, c);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("within 2 m"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace floorcue::sim
