@@ -116,6 +116,8 @@ SemanticMap map_from(const Json& doc) {
     if (c.contains("confidence_threshold"))
       oc.confidence_threshold = c.at("confidence_threshold").get<double>();
     oc.dynamic = c.value("dynamic", false);
+    // Absent in files older than the flag: the paper's choice (storage only), as for new maps.
+    oc.lidar_obstacle = c.value("lidar_obstacle", default_class_for(oc.name).lidar_obstacle);
     map.classes.push_back(oc);
   }
   for (const Json& c : doc.at("categories")) map.categories.push_back(c.get<std::string>());
@@ -249,6 +251,7 @@ Json to_json(const SemanticMap& map) {
     cj["color"] = to_hex(c.color);
     if (c.confidence_threshold) cj["confidence_threshold"] = canon(*c.confidence_threshold);
     cj["dynamic"] = c.dynamic;
+    cj["lidar_obstacle"] = c.lidar_obstacle;
     classes.push_back(cj);
   }
   doc["classes"] = classes;

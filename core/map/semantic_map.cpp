@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <string_view>
 
 namespace floorcue {
 
@@ -95,9 +96,12 @@ constexpr PaperClass kPaperClasses[] = {
 };
 constexpr double kStableScore = 0.6;  // Sec. III-E: stable above 0.6
 constexpr double kDefaultThreshold = 0.5;
+// hsmcl's FloorMap paints the objects of class index 9 (`storage`) into the map before its
+// distance transform (augmentedClasses = {9}); no other class.
+constexpr std::string_view kPaperLidarObstacle = "storage";
 
 ObjectClass from_paper(const PaperClass& p, const std::string& name) {
-  return {name, p.color, kDefaultThreshold, p.stability < kStableScore};
+  return {name, p.color, kDefaultThreshold, p.stability < kStableScore, p.name == kPaperLidarObstacle};
 }
 
 }  // namespace

@@ -23,12 +23,15 @@ struct Rgb {
 };
 
 // An object class (paper Sec. III-B): display colour, detection confidence threshold tau
-// (Sec. III-D; detections below it are ignored) and whether the class moves (Sec. III-E).
+// (Sec. III-D; detections below it are ignored), whether the class moves (Sec. III-E) and
+// whether a 2D LiDAR sees its objects (the beam-end model of Sec. III-C then measures
+// distances to their outlines too, as the paper's code does for `storage`).
 struct ObjectClass {
   std::string name;
   Rgb color;
   std::optional<double> confidence_threshold;  // tau in [0, 1]; none = lint finding
   bool dynamic = false;                        // dynamic classes mask LiDAR beams and are not semantic cues
+  bool lidar_obstacle = false;                 // outlines go into the beam-end distance transform
   friend bool operator==(const ObjectClass&, const ObjectClass&) = default;
 };
 
@@ -97,12 +100,14 @@ struct SemanticMap {
 };
 
 // The paper's classes (Table I, stability scores): dynamic when the score is below 0.6
-// (cardboard, chair, person). Every class gets confidence threshold 0.5 and a fixed colour.
+// (cardboard, chair, person). Every class gets confidence threshold 0.5 and a fixed colour;
+// `storage` is a LiDAR obstacle (the only class the paper's code paints into its map).
 [[nodiscard]] std::vector<ObjectClass> default_classes();
 // The paper's room categories (Sec. III-F): office, corridor, kitchen, reception.
 [[nodiscard]] std::vector<std::string> default_categories();
 // The default class entry for `name` if it is one of the paper's (aliases: people -> person),
-// otherwise a class with a colour derived from the name, no threshold and dynamic false.
+// otherwise a class with a colour derived from the name, no threshold, dynamic and
+// lidar_obstacle false.
 [[nodiscard]] ObjectClass default_class_for(const std::string& name);
 
 }  // namespace floorcue

@@ -199,7 +199,8 @@ def semantic_map():
             "generator": "maps/demo-office/generate.py",
             "description": "Eight congruent 4 x 5 m rooms along a corridor; only the objects tell them apart.",
         },
-        "classes": [{"name": n, "color": c, "confidence_threshold": 0.5, "dynamic": d} for n, c, d in CLASSES],
+        "classes": [{"name": n, "color": c, "confidence_threshold": 0.5, "dynamic": d, "lidar_obstacle": n == "storage"}
+                    for n, c, d in CLASSES],
         "categories": CATEGORIES,
         "levels": [{
             "id": "0",

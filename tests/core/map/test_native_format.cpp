@@ -28,12 +28,14 @@ constexpr const char* kCanonical = R"({
       "name": "door",
       "color": "#d62728",
       "confidence_threshold": 0.6,
-      "dynamic": false
+      "dynamic": false,
+      "lidar_obstacle": false
     },
     {
       "name": "person",
       "color": "#98df8a",
-      "dynamic": true
+      "dynamic": true,
+      "lidar_obstacle": true
     }
   ],
   "categories": ["office", "corridor"],
@@ -97,6 +99,8 @@ TEST(NativeFormat, LoadsEveryField) {
   EXPECT_DOUBLE_EQ(*m.classes[0].confidence_threshold, 0.6);
   EXPECT_FALSE(m.classes[1].confidence_threshold.has_value());
   EXPECT_TRUE(m.classes[1].dynamic);
+  EXPECT_FALSE(m.classes[0].lidar_obstacle);
+  EXPECT_TRUE(m.classes[1].lidar_obstacle);
   ASSERT_EQ(m.levels.size(), 1u);
   const Level& l = m.levels[0];
   EXPECT_EQ(l.floor_plan.grid.width_px(), 4);
@@ -108,6 +112,28 @@ TEST(NativeFormat, LoadsEveryField) {
   ASSERT_EQ(l.objects.size(), 2u);
   EXPECT_EQ(l.objects[1].rect, (Rect{-0.5, 2.5, -0.25, 2.75}));
   EXPECT_EQ(m.metadata["author"], "test");
+}
+
+TEST(NativeFormat, LidarObstacleDefaultsToThePapersChoiceWhenAbsent) {
+  // A file written before the flag existed: storage is an obstacle (the paper's code paints
+  // it), every other class not; saving writes the flag for every class.
+  std::string text = kCanonical;
+  for (const char* flag : {",\n      \"lidar_obstacle\": false", ",\n      \"lidar_obstacle\": true"}) {
+    const size_t at = text.find(flag);
+    ASSERT_NE(at, std::string::npos);
+    text.erase(at, std::string(flag).size());
+  }
+  const size_t door = text.find("\"name\": \"door\"");
+  text.replace(door, 14, "\"name\": \"storage\"");
+  SemanticMap m = parse_semantic_map(text, "old.floorcue.json", {.load_images = false});
+  EXPECT_TRUE(m.find_class("storage")->lidar_obstacle);
+  EXPECT_FALSE(m.find_class("person")->lidar_obstacle);
+  m.find_class("storage")->lidar_obstacle = false;
+  m.find_class("person")->lidar_obstacle = true;
+  const SemanticMap back =
+      parse_semantic_map(to_canonical_text(m), "new.floorcue.json", {.load_images = false});
+  EXPECT_FALSE(back.find_class("storage")->lidar_obstacle);
+  EXPECT_TRUE(back.find_class("person")->lidar_obstacle);
 }
 
 TEST(NativeFormat, CanonicalFileRoundTripsByteForByte) {
@@ -204,10 +230,10 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, NativeFormatBadInput,
     ::testing::Values(
         BadMap{"Truncated", std::string(kCanonical).substr(0, 300), "invalid JSON"},
-        BadMap{"TruncatedNamesLine", std::string(kCanonical).substr(0, 300), ":17:"},
+        BadMap{"TruncatedNamesLine", std::string(kCanonical).substr(0, 300), ":16:"},
         BadMap{"Empty", "", "invalid JSON"}, BadMap{"NotAnObject", "[1, 2]", "/"},
         BadMap{"WrongTypeNamesPointer", with("\"id\": 3,", "\"id\": \"three\","), "/levels/0/objects/0/id"},
-        BadMap{"WrongTypeNamesLine", with("\"id\": 3,", "\"id\": \"three\","), ":51"},
+        BadMap{"WrongTypeNamesLine", with("\"id\": 3,", "\"id\": \"three\","), ":53"},
         BadMap{"MissingRect", with("\"rect\": [0.5, 2.0, 0.75, 2.5]", "\"rectangle\": [0.5, 2.0, 0.75, 2.5]"),
                "/levels/0/objects/0"},
         BadMap{"ShortRect", with("[0.5, 2.0, 0.75, 2.5]", "[0.5, 2.0, 0.75]"), "/levels/0/objects/0/rect"},
