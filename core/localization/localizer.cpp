@@ -25,8 +25,8 @@ MotionModel make_motion_model(const MotionSection& m) {
 
 const Level& level_at(const SemanticMap& map, size_t index) {
   if (index >= map.levels.size()) {
-    throw Error("the map has " + std::to_string(map.levels.size()) + " level(s); level " + std::to_string(index) +
-                " does not exist");
+    throw Error("the map has " + std::to_string(map.levels.size()) + " level(s); level " +
+                std::to_string(index) + " does not exist");
   }
   const Level& level = map.levels[index];
   if (level.floor_plan.grid.empty()) throw Error("level \"" + level.id + "\" has no floor plan image loaded");
@@ -34,18 +34,21 @@ const Level& level_at(const SemanticMap& map, size_t index) {
 }
 
 bool moved_enough(const Pose2& motion, const UpdateSection& u) {
-  return std::hypot(motion.x_m, motion.y_m) >= u.min_distance_m || std::abs(motion.yaw_rad) >= u.min_rotation_rad;
+  return std::hypot(motion.x_m, motion.y_m) >= u.min_distance_m ||
+         std::abs(motion.yaw_rad) >= u.min_rotation_rad;
 }
 
 }  // namespace
 
-Localizer::Localizer(const SemanticMap& map, size_t level_index, const LogHeader& header, LocalizerConfig config,
-                     const BearingMasks* visibility, const RoomClassifier* rooms)
+Localizer::Localizer(const SemanticMap& map, size_t level_index, const LogHeader& header,
+                     LocalizerConfig config, const BearingMasks* visibility, const RoomClassifier* rooms)
     : level_(level_at(map, level_index)),
       grid_(level_.floor_plan.grid),
       config_(std::move(config)),
       motion_(make_motion_model(config_.motion)),
-      beam_end_(grid_, config_.lidar.beam_end),
+      // The beam-end model measures distances to the walls and to the outlines of the level's
+      // LiDAR obstacle objects (Sec. III-C; the paper's code paints its storage objects).
+      beam_end_(lidar_obstacle_grid(map, level_, config_.lidar.obstacle_margin_m), config_.lidar.beam_end),
       interpreter_(map.classes, header, config_.semantic.detections),
       assembler_(header),
       free_cells_(CellSampler::free_cells(grid_)),
@@ -55,7 +58,8 @@ Localizer::Localizer(const SemanticMap& map, size_t level_index, const LogHeader
   if (config_.particles == 0) throw Error("the filter needs at least one particle");
   if (free_cells_.empty()) throw Error("the floor plan of level \"" + level_.id + "\" has no free cell");
   if (uses_semantics(config_.method)) {
-    if (visibility == nullptr) throw Error(std::string("method ") + to_string(config_.method) + " needs a visibility map");
+    if (visibility == nullptr)
+      throw Error(std::string("method ") + to_string(config_.method) + " needs a visibility map");
     if (visibility->classes() != static_cast<int>(map.classes.size())) {
       throw Error("the visibility map has " + std::to_string(visibility->classes()) + " classes, the map " +
                   std::to_string(map.classes.size()));
@@ -63,12 +67,14 @@ Localizer::Localizer(const SemanticMap& map, size_t level_index, const LogHeader
     semantic_.emplace(*visibility, grid_, config_.semantic.model);
   }
   if (config_.initial_pose) {
-    init_gaussian(particles_, config_.particles, config_.initial_pose->mean, config_.initial_pose->stddev, rng_);
+    init_gaussian(particles_, config_.particles, config_.initial_pose->mean, config_.initial_pose->stddev,
+                  rng_);
     initialized_ = true;
     stats_.initialization = "tracking";
   } else if (uses_rooms(config_.method)) {
     if (rooms_ == nullptr) {
-      throw Error(std::string("method ") + to_string(config_.method) + " needs a room classifier (train-rooms)");
+      throw Error(std::string("method ") + to_string(config_.method) +
+                  " needs a room classifier (train-rooms)");
     }
     std::vector<std::string> names;
     for (const ObjectClass& c : map.classes) names.push_back(c.name);
@@ -129,8 +135,10 @@ void Localizer::update_recovery(double mean_likelihood) {
 
 double Localizer::injection_fraction() const {
   switch (config_.recovery.mode) {
-    case RecoveryMode::kNone: return 0.0;
-    case RecoveryMode::kFixed: return config_.recovery.fraction;
+    case RecoveryMode::kNone:
+      return 0.0;
+    case RecoveryMode::kFixed:
+      return config_.recovery.fraction;
     case RecoveryMode::kAugmented:
       if (w_slow_ <= 0.0) return 0.0;
       return std::clamp(1.0 - w_fast_ / w_slow_, 0.0, config_.recovery.max_fraction);
@@ -145,7 +153,8 @@ bool Localizer::resample_if_needed() {
   // Augmented MCL also resamples when it wants to inject (1% or more): a kidnapped robot's
   // particles can all be equally wrong, and then the effective sample size stays high.
   const bool augmented_wants = config_.recovery.mode == RecoveryMode::kAugmented && inject >= 0.01;
-  if (neff >= config_.resampling.min_effective_fraction * static_cast<double>(n) && !augmented_wants) return false;
+  if (neff >= config_.resampling.min_effective_fraction * static_cast<double>(n) && !augmented_wants)
+    return false;
   const auto injected = std::min(n, static_cast<size_t>(std::llround(inject * static_cast<double>(n))));
   const std::vector<size_t> keep = low_variance_resample(particles_.weight, n - injected, rng_);
   scratch_.resize(n);
@@ -248,7 +257,8 @@ void Localizer::flush_frame() {
   ++stats_.detection_frames;
   stats_.unknown_class_detections += static_cast<size_t>(frame.unknown_class_detections);
   // Dynamic objects mask beams at the next LiDAR update; stale ones are dropped.
-  std::erase_if(dynamic_cones_, [&](const TimedCone& c) { return frame.t_s - c.t_s > config_.lidar.mask_max_age_s; });
+  std::erase_if(dynamic_cones_,
+                [&](const TimedCone& c) { return frame.t_s - c.t_s > config_.lidar.mask_max_age_s; });
   for (const DetectionCone& cone : frame.dynamic_cones) dynamic_cones_.push_back({frame.t_s, cone});
   if (!initialized_ && room_inference_) {
     room_inference_->add_frame(frame.class_counts);
@@ -272,14 +282,15 @@ void Localizer::initialize(double t_s) {
   if (d.confident) rooms = CellSampler::free_cells_in_category(grid_, level_, d.category);
   if (!rooms.empty()) {
     init_from_sampler(particles_, config_.particles, rooms, rng_);
-    stats_.initialization = "rooms of category \"" + d.category + "\" (p = " + std::to_string(d.probability) + ", " +
-                            std::to_string(d.frames) + " frames)";
+    stats_.initialization = "rooms of category \"" + d.category + "\" (p = " + std::to_string(d.probability) +
+                            ", " + std::to_string(d.frames) + " frames)";
   } else {
     init_from_sampler(particles_, config_.particles, free_cells_, rng_);
-    stats_.initialization = d.frames == 0     ? "global (no detection frame to classify)"
-                            : !d.confident    ? "global (room classifier unsure: \"" + d.category +
-                                                 "\" p = " + std::to_string(d.probability) + ")"
-                                              : "global (no free cell in a room of category \"" + d.category + "\")";
+    stats_.initialization = d.frames == 0 ? "global (no detection frame to classify)"
+                            : !d.confident
+                                ? "global (room classifier unsure: \"" + d.category +
+                                      "\" p = " + std::to_string(d.probability) + ")"
+                                : "global (no free cell in a room of category \"" + d.category + "\")";
   }
   initialized_ = true;
   stats_.initialized_t_s = t_s;

@@ -31,7 +31,8 @@ void read_motion(const Json& m, MotionSection& out) {
     out.omni = {(*it)[0].get<double>(), (*it)[1].get<double>(), (*it)[2].get<double>()};
   }
   if (const auto it = m.find("alphas"); it != m.end()) {
-    out.diff_drive = {(*it)[0].get<double>(), (*it)[1].get<double>(), (*it)[2].get<double>(), (*it)[3].get<double>()};
+    out.diff_drive = {(*it)[0].get<double>(), (*it)[1].get<double>(), (*it)[2].get<double>(),
+                      (*it)[3].get<double>()};
   }
 }
 
@@ -39,8 +40,10 @@ void read_lidar(const Json& l, LidarSection& out) {
   read(l, "sigma_obs_m", out.beam_end.sigma_obs_m);
   read(l, "r_max_m", out.beam_end.r_max_m);
   if (const auto it = l.find("obstacles"); it != l.end()) {
-    out.beam_end.obstacles = it->get<std::string>() == "occupied" ? EdtObstacles::kOccupied : EdtObstacles::kBoundary;
+    out.beam_end.obstacles =
+        it->get<std::string>() == "occupied" ? EdtObstacles::kOccupied : EdtObstacles::kBoundary;
   }
+  read(l, "obstacle_margin_m", out.obstacle_margin_m);
   read(l, "max_beams", out.max_beams);
   read(l, "mask_dynamic", out.mask_dynamic);
   read(l, "mask_max_age_s", out.mask_max_age_s);
@@ -50,7 +53,8 @@ void read_semantic(const Json& s, SemanticSection& out) {
   read(s, "not_visible_distance", out.model.not_visible_distance);
   read(s, "default_confidence_threshold", out.detections.default_confidence_threshold);
   if (const auto it = s.find("confidence_thresholds"); it != s.end()) {
-    for (const auto& [name, tau] : it->items()) out.detections.confidence_thresholds[name] = tau.get<double>();
+    for (const auto& [name, tau] : it->items())
+      out.detections.confidence_thresholds[name] = tau.get<double>();
   }
   read(s, "visibility_bins", out.visibility_bins);
 }
@@ -58,7 +62,9 @@ void read_semantic(const Json& s, SemanticSection& out) {
 void read_recovery(const Json& r, RecoverySection& out) {
   if (const auto it = r.find("mode"); it != r.end()) {
     const auto mode = it->get<std::string>();
-    out.mode = mode == "none" ? RecoveryMode::kNone : mode == "fixed" ? RecoveryMode::kFixed : RecoveryMode::kAugmented;
+    out.mode = mode == "none"    ? RecoveryMode::kNone
+               : mode == "fixed" ? RecoveryMode::kFixed
+                                 : RecoveryMode::kAugmented;
   }
   read(r, "fraction", out.fraction);
   read(r, "alpha_slow", out.alpha_slow);
@@ -72,10 +78,14 @@ Json triple(double a, double b, double c) { return Json::array({a, b, c}); }
 
 const char* to_string(Method method) {
   switch (method) {
-    case Method::kMcl: return "mcl";
-    case Method::kHmcl: return "hmcl";
-    case Method::kSmcl: return "smcl";
-    case Method::kHsmcl: return "hsmcl";
+    case Method::kMcl:
+      return "mcl";
+    case Method::kHmcl:
+      return "hmcl";
+    case Method::kSmcl:
+      return "smcl";
+    case Method::kHsmcl:
+      return "hsmcl";
   }
   return "?";
 }
@@ -136,13 +146,16 @@ Json to_json(const LocalizerConfig& c) {
   j["motion"] = {{"model", c.motion.model == MotionModelKind::kOmni ? "omni" : "diff_drive"},
                  {"sigma_odom", triple(o.sigma_forward, o.sigma_side, o.sigma_yaw)},
                  {"alphas", Json::array({a.alpha1, a.alpha2, a.alpha3, a.alpha4})}};
-  j["update"] = {{"min_distance_m", c.update.min_distance_m}, {"min_rotation_rad", c.update.min_rotation_rad}};
-  j["lidar"] = {{"sigma_obs_m", c.lidar.beam_end.sigma_obs_m},
-                {"r_max_m", c.lidar.beam_end.r_max_m},
-                {"obstacles", c.lidar.beam_end.obstacles == EdtObstacles::kBoundary ? "boundary" : "occupied"},
-                {"max_beams", c.lidar.max_beams},
-                {"mask_dynamic", c.lidar.mask_dynamic},
-                {"mask_max_age_s", c.lidar.mask_max_age_s}};
+  j["update"] = {{"min_distance_m", c.update.min_distance_m},
+                 {"min_rotation_rad", c.update.min_rotation_rad}};
+  j["lidar"] = {
+      {"sigma_obs_m", c.lidar.beam_end.sigma_obs_m},
+      {"r_max_m", c.lidar.beam_end.r_max_m},
+      {"obstacles", c.lidar.beam_end.obstacles == EdtObstacles::kBoundary ? "boundary" : "occupied"},
+      {"obstacle_margin_m", c.lidar.obstacle_margin_m},
+      {"max_beams", c.lidar.max_beams},
+      {"mask_dynamic", c.lidar.mask_dynamic},
+      {"mask_max_age_s", c.lidar.mask_max_age_s}};
   Json thresholds = Json::object();
   for (const auto& [name, tau] : c.semantic.detections.confidence_thresholds) thresholds[name] = tau;
   j["semantic"] = {{"not_visible_distance", c.semantic.model.not_visible_distance},
@@ -158,7 +171,9 @@ Json to_json(const LocalizerConfig& c) {
                    {"alpha_slow", c.recovery.alpha_slow},
                    {"alpha_fast", c.recovery.alpha_fast},
                    {"max_fraction", c.recovery.max_fraction}};
-  j["rooms"] = {{"frames", c.rooms.frames}, {"max_wait_s", c.rooms.max_wait_s}, {"min_probability", c.rooms.min_probability}};
+  j["rooms"] = {{"frames", c.rooms.frames},
+                {"max_wait_s", c.rooms.max_wait_s},
+                {"min_probability", c.rooms.min_probability}};
   j["estimate"] = {{"converged_xy_std_m", c.estimate.converged_xy_std_m},
                    {"converged_yaw_std_rad", c.estimate.converged_yaw_std_rad}};
   j["free_space_only"] = c.free_space_only;

@@ -13,6 +13,7 @@
 #include "core/localization/motion_model.hpp"
 #include "core/localization/pose_estimate.hpp"
 #include "core/localization/semantic_model.hpp"
+#include "core/map/lidar_obstacles.hpp"
 
 namespace floorcue {
 
@@ -44,9 +45,13 @@ struct UpdateSection {
 
 struct LidarSection {
   BeamEndConfig beam_end;
-  size_t max_beams = 100;          // beams per update after merging, evenly subsampled
-  bool mask_dynamic = true;        // dynamic detections mask beams (methods with semantics)
-  double mask_max_age_s = 0.5;     // a detection older than this at scan time masks nothing
+  // Objects of the map's LiDAR obstacle classes (ObjectClass::lidar_obstacle) go into the
+  // beam-end model's distance transform grown by this on each side: the paper's code pads
+  // its storage rectangles by 3 px = 0.15 m at 0.05 m/px.
+  double obstacle_margin_m = kDefaultLidarObstacleMarginM;
+  size_t max_beams = 100;       // beams per update after merging, evenly subsampled
+  bool mask_dynamic = true;     // dynamic detections mask beams (methods with semantics)
+  double mask_max_age_s = 0.5;  // a detection older than this at scan time masks nothing
 };
 
 struct SemanticSection {
