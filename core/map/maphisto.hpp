@@ -43,6 +43,15 @@ namespace floorcue {
 // (unnamed) and writes "" back as "NotValid". A category index `purpose` of -1 (hsmcl's value
 // for its background room) means no category, and a room without a category is written as -1.
 //
+// LiDAR obstacles (ObjectClass::lidar_obstacle): hsmcl's FloorMap paints the objects of the
+// classes in its hard-coded `augmentedClasses = {9}` (class index 9, `storage` in the paper's
+// class list) into the floor plan, padded by 3 px, before the distance transform; nothing in
+// floor.config says so. floorcue writes its flags as `semantic.augmentedClasses`, the class
+// indices under hsmcl's own name for the list (hsmcl ignores the key; reading it there is a
+// one-line change). Import: `semantic.augmentedClasses` when present, otherwise what hsmcl
+// does: class index 9 is a LiDAR obstacle, no other class. Export notes when the map's
+// obstacle classes are not exactly index 9, since an unmodified hsmcl paints index 9 only.
+//
 // Objects: floorcue keeps one object per physical object; MAPhisto lists an object inside each
 // room it is in (a door in both rooms it joins). Import merges identical rectangles of the same
 // class into one object, export lists an object in every room whose roomseg pixels it overlaps
@@ -53,6 +62,8 @@ inline constexpr const char* kMaphistoConfigName = "floor.config";
 inline constexpr const char* kMaphistoRoomSegName = "roomseg.png";
 inline constexpr const char* kMaphistoUnnamedRoom = "NotValid";
 inline constexpr const char* kMaphistoRule = "IMPORT";
+// The class index hsmcl's FloorMap paints into its map (augmentedClasses = {9}).
+inline constexpr int kHsmclAugmentedClass = 9;
 
 struct MaphistoImport {
   SemanticMap map;       // one level; floor plan image path absolute; map.path empty
@@ -82,9 +93,10 @@ struct MaphistoImport {
 // import -> export -> import is lossless for everything the format holds: class and category
 // names, level id, floor plan parameters, room ids, names, categories and regions that are one
 // 4-connected piece of whole pixels without holes, object ids, classes and rectangles on whole
-// pixels. Rectangles are quantized to whole pixels (each edge to the nearest pixel corner, at
-// least one pixel wide). Class colours, thresholds and dynamic flags come back as
-// default_class_for(name); map name, level name and metadata are not stored.
+// pixels, LiDAR obstacle flags (semantic.augmentedClasses). Rectangles are quantized to whole
+// pixels (each edge to the nearest pixel corner, at least one pixel wide). Class colours,
+// thresholds and dynamic flags come back as default_class_for(name); map name, level name and
+// metadata are not stored.
 [[nodiscard]] Diagnostics export_maphisto(const SemanticMap& map, size_t level_index,
                                           const std::filesystem::path& dir);
 

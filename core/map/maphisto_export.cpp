@@ -186,6 +186,11 @@ Json floor_config(const ExportContext& cx, const std::string& image,
   for (const ObjectClass& c : cx.map.classes) classes.push_back(c.name);
   doc["semantic"]["classes"] = classes;
   doc["semantic"]["categories"] = cx.map.categories;
+  Json augmented = Json::array();
+  for (size_t c = 0; c < cx.map.classes.size(); ++c) {
+    if (cx.map.classes[c].lidar_obstacle) augmented.push_back(c);
+  }
+  doc["semantic"]["augmentedClasses"] = augmented;
   Json rooms = Json::array();
   for (size_t i = 0; i < cx.rooms.size(); ++i) {
     const Room& room = *cx.rooms[i];
@@ -203,6 +208,28 @@ Json floor_config(const ExportContext& cx, const std::string& image,
   }
   doc["rooms"] = rooms;
   return doc;
+}
+
+// An unmodified hsmcl paints class index 9 and nothing else (see maphisto.hpp).
+void note_hsmcl_obstacles(ExportContext& cx) {
+  std::string others;
+  bool nine = false;
+  for (size_t c = 0; c < cx.map.classes.size(); ++c) {
+    if (!cx.map.classes[c].lidar_obstacle) continue;
+    if (static_cast<int>(c) == kHsmclAugmentedClass) {
+      nine = true;
+    } else {
+      others += (others.empty() ? "" : ", ") + cx.map.classes[c].name;
+    }
+  }
+  const bool has_nine = cx.map.classes.size() > static_cast<size_t>(kHsmclAugmentedClass);
+  if (others.empty() && (nine || !has_nine)) return;
+  std::string msg = "hsmcl paints the objects of class index 9";
+  msg += has_nine ? " (\"" + cx.map.classes[static_cast<size_t>(kHsmclAugmentedClass)].name + "\")" : "";
+  msg += " into its map whatever the file says; semantic.augmentedClasses holds this map's LiDAR obstacle";
+  msg += " classes (" + (others.empty() ? std::string("none") : others) + (nine ? " and index 9" : "") + ")";
+  msg += ", which only a reader of that key uses";
+  cx.note(Severity::kInfo, msg);
 }
 
 void check_exportable(const ExportContext& cx) {
@@ -268,6 +295,7 @@ Diagnostics export_maphisto(const SemanticMap& map, size_t level_index, const fs
   for (const Room& r : level.rooms) cx.rooms.push_back(&r);
   std::sort(cx.rooms.begin(), cx.rooms.end(), [](const Room* a, const Room* b) { return a->id < b->id; });
   check_exportable(cx);
+  note_hsmcl_obstacles(cx);
 
   paint_rooms(cx);
   std::vector<cv::Mat> masks(map.classes.size());

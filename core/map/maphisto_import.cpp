@@ -73,6 +73,30 @@ std::vector<std::string> read_names(ConfigReader& r, const Json& list, const std
   return names;
 }
 
+// The class indices whose objects are LiDAR obstacles: semantic.augmentedClasses (written by
+// floorcue's export), else hsmcl's hard-coded index 9 (see maphisto.hpp).
+std::vector<bool> read_lidar_obstacles(ConfigReader& r, const Json& semantic, size_t classes) {
+  std::vector<bool> out(classes, false);
+  const Json* list = r.member(semantic, "/semantic", "augmentedClasses");
+  if (list == nullptr) {
+    if (classes > static_cast<size_t>(kHsmclAugmentedClass))
+      out[static_cast<size_t>(kHsmclAugmentedClass)] = true;
+    return out;
+  }
+  const std::string p = "/semantic/augmentedClasses";
+  r.array(*list, p, "class indices");
+  for (size_t i = 0; i < list->size(); ++i) {
+    const int index = r.integer((*list)[i], ptr(p, i), "class index");
+    if (index < 0 || static_cast<size_t>(index) >= classes) {
+      r.warn(ptr(p, i), "class index " + std::to_string(index) + " out of range: semantic.classes has " +
+                            std::to_string(classes) + " entries; ignored");
+      continue;
+    }
+    out[static_cast<size_t>(index)] = true;
+  }
+  return out;
+}
+
 std::vector<std::string> read_categories(ConfigReader& r, const Json& semantic) {
   if (const Json* c = r.member(semantic, "/semantic", "categories")) {
     return read_names(r, *c, "/semantic/categories", "room categories");
@@ -297,6 +321,7 @@ MaphistoImport import_maphisto(const fs::path& path) {
   const std::vector<std::string> class_names =
       read_names(r, r.require(semantic, "/semantic", "classes"), "/semantic/classes", "object classes");
   std::vector<std::string> categories = read_categories(r, semantic);
+  const std::vector<bool> obstacles = read_lidar_obstacles(r, semantic, class_names.size());
   RoomsRead read = read_rooms(r, doc, class_names, categories, grid);
 
   std::vector<std::string> room_pointers;
@@ -317,8 +342,14 @@ MaphistoImport import_maphisto(const fs::path& path) {
   SemanticMap& map = out.map;
   const fs::path folder = fs::absolute(config).parent_path();
   map.name = folder.filename().string();
-  for (const std::string& name : class_names) {
-    if (map.find_class(name) == nullptr) map.classes.push_back(default_class_for(name));
+  for (size_t c = 0; c < class_names.size(); ++c) {
+    ObjectClass* known = map.find_class(class_names[c]);
+    if (known == nullptr) {
+      map.classes.push_back(default_class_for(class_names[c]));
+      map.classes.back().lidar_obstacle = obstacles[c];
+    } else if (obstacles[c]) {
+      known->lidar_obstacle = true;  // a name listed twice: either index marks it
+    }
   }
   for (std::string& c : categories) {
     if (std::find(map.categories.begin(), map.categories.end(), c) == map.categories.end()) {

@@ -75,6 +75,7 @@ SemanticMap random_map(std::mt19937& rng, const fs::path& dir) {
   }
   m.levels.push_back(std::move(l));
   m.sort_elements();
+  for (ObjectClass& c : m.classes) c.lidar_obstacle = rng() % 4 == 0;  // semantic.augmentedClasses
   return m;
 }
 
