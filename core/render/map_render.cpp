@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/common/error.hpp"
+#include "core/map/lidar_obstacles.hpp"
 #include "core/render/palette.hpp"
 
 namespace floorcue {
@@ -108,6 +109,7 @@ LegendSection class_section(const SemanticMap& map, const Level& level, uint8_t 
     std::string label = name + " (" + std::to_string(counts.at(name));
     if (known == nullptr) label += ", unlisted";
     if (known != nullptr && known->dynamic) label += ", dynamic";
+    if (known != nullptr && known->lidar_obstacle) label += ", LiDAR obstacle: thick outline";
     label += ")";
     section.entries.push_back({label, with_alpha(c, alpha), c, SwatchKind::kFillOutline});
   };
@@ -219,7 +221,10 @@ void draw_map_content(Canvas& canvas, const SemanticMap& map, const Level& level
   for (const Object* o : objects) {
     const Rgb c = class_color(map, o->class_name);
     canvas.fill_rect(o->rect, with_alpha(c, fill));
-    canvas.outline_rect(o->rect, with_alpha(c), outline_px);
+    // LiDAR obstacles (their outlines are in the beam-end model's distance transform) get an
+    // outline kObstacleOutline times as thick.
+    const int thickness = is_lidar_obstacle(map, *o) ? kObstacleOutline * outline_px : outline_px;
+    canvas.outline_rect(o->rect, with_alpha(c), thickness);
   }
   if (!options.room_labels) return;
   for (const Room* r : rooms) {

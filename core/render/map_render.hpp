@@ -46,6 +46,10 @@ struct RenderOptions {
 // on a narrow map may then be cut off at the right).
 [[nodiscard]] Canvas make_map_canvas(const Level& level, const RenderOptions& options, const Legend& legend,
                                      const std::string& title = "");
+// Outlines of LiDAR obstacle objects (ObjectClass::lidar_obstacle) are this many times as
+// thick as other objects' outlines; the legend marks their classes "LiDAR obstacle".
+inline constexpr int kObstacleOutline = 3;
+
 // Floor plan, room tints, objects and room labels, rooms and objects in id order.
 void draw_map_content(Canvas& canvas, const SemanticMap& map, const Level& level,
                       const RenderOptions& options);

@@ -70,6 +70,22 @@ TEST(RenderMap, PaintsHandComputedColoursAtHandComputedPixels) {
   EXPECT_EQ(at(image, 19, 15), Rgb(198, 230, 206));  // just left of the sink: room B again
 }
 
+TEST(RenderMap, LidarObstaclesGetAThickOutlineAndALegendNote) {
+  SemanticMap map = tiny_map();
+  map.classes[0].lidar_obstacle = true;
+  const cv::Mat image = render_map(map, map.levels[0], bare());
+  // The sink's 4 x 4 pixels (x 20..23, y 14..17) with a 3 px outline: no blended inside left.
+  EXPECT_EQ(at(image, 20, 14), Rgb(31, 119, 180));
+  EXPECT_EQ(at(image, 21, 15), Rgb(31, 119, 180));  // (140, 191, 197) with a 1 px outline
+  EXPECT_EQ(at(image, 22, 16), Rgb(31, 119, 180));
+  EXPECT_EQ(at(image, 19, 15), Rgb(198, 230, 206));  // outside: unchanged
+  const Legend legend = map_legend(map, map.levels[0]);
+  ASSERT_EQ(legend.sections.back().title, "Objects");
+  EXPECT_EQ(legend.sections.back().entries.at(0).label, "sink (1, LiDAR obstacle: thick outline)");
+  map.classes[0].lidar_obstacle = false;
+  EXPECT_EQ(map_legend(map, map.levels[0]).sections.back().entries.at(0).label, "sink (1)");
+}
+
 TEST(RenderMap, ScaleBarIsTheRoundLengthAtTheMapsPixelsPerMetre) {
   const SemanticMap map = tiny_map();
   RenderOptions o = bare();
