@@ -83,6 +83,8 @@ LintConfig parse_lint_config(std::string_view text, const std::string& file) {
   read_if(doc, "multi_room_min_share", config.multi_room_min_share);
   read_if(doc, "straddling_classes", config.straddling_classes);
   read_if(doc, "dynamic_classes", config.dynamic_classes);
+  read_if(doc, "lidar_obstacle_margin_m", config.lidar_obstacle_margin_m);
+  read_if(doc, "door_classes", config.door_classes);
   read_if(doc, "room_overlap_tolerance_m2", config.room_overlap_tolerance_m2);
   read_if(doc, "uncovered_free_min_area_m2", config.uncovered_free_min_area_m2);
   read_if(doc, "visibility_max_range_m", config.visibility_max_range_m);

@@ -8,6 +8,7 @@
 
 #include "core/common/diagnostic.hpp"
 #include "core/lint/lint_rule.hpp"
+#include "core/map/lidar_obstacles.hpp"
 
 namespace floorcue {
 
@@ -54,6 +55,11 @@ struct LintConfig {
   // FC401: class names treated as dynamic in addition to classes marked dynamic in the map
   // (the paper's stability analysis, Table I: people, chairs, cardboard).
   std::vector<std::string> dynamic_classes{"person", "people", "chair", "chairs", "cardboard"};
+  // FC206, FC310: LiDAR obstacle objects are painted into the floor plan grown by this, as
+  // the localizer does (its lidar.obstacle_margin_m; the paper's code pads by 0.15 m).
+  double lidar_obstacle_margin_m = kDefaultLidarObstacleMarginM;
+  // FC206: the classes whose objects are doors (the gap in the wall the robot drives through).
+  std::vector<std::string> door_classes{"door"};
   // FC305: overlaps of room regions smaller than this are ignored.
   double room_overlap_tolerance_m2 = 0.05;
   // FC306: connected free areas outside every room smaller than this are ignored.

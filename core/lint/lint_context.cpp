@@ -49,38 +49,40 @@ std::string object_pointer(size_t level, size_t object) {
 LevelContext::LevelContext(const Level& level, int level_index, const LintConfig& config)
     : level_(level), index_(level_index), config_(config) {}
 
-const cv::Mat& LevelContext::free_mask() {
-  if (!free_) {
-    const OccupancyGrid& g = grid();
-    cv::Mat m(g.height_px(), g.width_px(), CV_8U);
-    const std::vector<int8_t>& v = g.values();
-    for (int r = 0; r < g.height_px(); ++r) {
-      auto* row = m.ptr<uint8_t>(r);
-      const int8_t* src = v.data() + g.index(0, r);
-      for (int c = 0; c < g.width_px(); ++c)
-        row[c] = OccupancyGrid::classify(src[c]) == CellState::kFree ? 1 : 0;
-    }
-    free_ = m;
+cv::Mat free_mask_of(const OccupancyGrid& g) {
+  cv::Mat m(g.height_px(), g.width_px(), CV_8U);
+  const std::vector<int8_t>& v = g.values();
+  for (int r = 0; r < g.height_px(); ++r) {
+    auto* row = m.ptr<uint8_t>(r);
+    const int8_t* src = v.data() + g.index(0, r);
+    for (int c = 0; c < g.width_px(); ++c)
+      row[c] = OccupancyGrid::classify(src[c]) == CellState::kFree ? 1 : 0;
   }
+  return m;
+}
+
+cv::Mat robot_fits_mask(const cv::Mat& free, double robot_width_m, double resolution_m_per_px) {
+  // Pad by one non-free cell so that the grid's edge counts as an obstacle.
+  cv::Mat padded;
+  cv::copyMakeBorder(free, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
+  cv::Mat dist;
+  cv::distanceTransform(padded, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const double radius_px = robot_width_m / 2.0 / resolution_m_per_px;
+  cv::Mat fits;
+  // distanceTransform gives the distance from a cell centre to the nearest non-free cell
+  // centre; that cell's edge is half a cell closer. The robot's disc fits when the edge is
+  // at least its radius away (a gap of n free cells passes a robot n - 1 cells wide).
+  cv::compare(dist(cv::Rect(1, 1, free.cols, free.rows)), radius_px + 0.5, fits, cv::CMP_GE);
+  return fits / 255;
+}
+
+const cv::Mat& LevelContext::free_mask() {
+  if (!free_) free_ = free_mask_of(grid());
   return *free_;
 }
 
 const cv::Mat& LevelContext::fits_mask() {
-  if (!fits_) {
-    // Pad by one non-free cell so that the grid's edge counts as an obstacle.
-    cv::Mat padded;
-    cv::copyMakeBorder(free_mask(), padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, 0);
-    cv::Mat dist;
-    cv::distanceTransform(padded, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-    const double radius_px = config_.robot_width_m / 2.0 / grid().resolution_m_per_px();
-    cv::Mat fits;
-    // distanceTransform gives the distance from a cell centre to the nearest non-free cell
-    // centre; that cell's edge is half a cell closer. The robot's disc fits when the edge is
-    // at least its radius away (a gap of n free cells passes a robot n - 1 cells wide).
-    cv::compare(dist(cv::Rect(1, 1, grid().width_px(), grid().height_px())), radius_px + 0.5, fits,
-                cv::CMP_GE);
-    fits_ = fits / 255;
-  }
+  if (!fits_) fits_ = robot_fits_mask(free_mask(), config_.robot_width_m, grid().resolution_m_per_px());
   return *fits_;
 }
 

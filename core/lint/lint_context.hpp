@@ -55,6 +55,12 @@ struct CellBox {
   [[nodiscard]] int count() const { return empty() ? 0 : (c1 - c0 + 1) * (r1 - r0 + 1); }
 };
 
+// CV_8U, 1 where the cell of `grid` is free.
+[[nodiscard]] cv::Mat free_mask_of(const OccupancyGrid& grid);
+// CV_8U, 1 where the robot fits: free in `free` and at least robot_width_m / 2 from any cell
+// that is not (Euclidean distance between cell centres; outside the grid counts as not free).
+[[nodiscard]] cv::Mat robot_fits_mask(const cv::Mat& free, double robot_width_m, double resolution_m_per_px);
+
 // What the rules of one level share, computed once and on demand.
 class LevelContext {
  public:

@@ -58,6 +58,14 @@ constexpr std::array kRules = {
              "Rays are cast from the object through free cells; none reaches a cell where the\n"
              "robot fits (free cells at least robot_width_m / 2 from any obstacle), within\n"
              "visibility_max_range_m when set. The robot can never observe it, so it is no cue."},
+    LintRule{"FC206", "obstacle-closes-door", S::kWarning, "A LiDAR obstacle object closes a door gap.",
+             "Objects of lidar_obstacle classes are painted into the floor plan, grown by\n"
+             "lidar_obstacle_margin_m, before the beam-end model's distance transform (paper\n"
+             "Sec. III-C; the paper's code does this for storage). This one covers the middle of a\n"
+             "door's rectangle (door_classes), or leaves no cell in it where the robot fits\n"
+             "(robot_width_m) although there was one before. The LiDAR then expects a cabinet where\n"
+             "the robot drives through. Move or shrink the rectangle, or clear the class's\n"
+             "lidar_obstacle flag if the LiDAR does not see it."},
     LintRule{"FC301", "room-invalid-region", S::kError,
              "A room region has fewer than 3 vertices, no area, or crosses itself.",
              "Room membership, category initialisation and every room rule need a simple polygon.\n"
@@ -91,6 +99,14 @@ constexpr std::array kRules = {
              "An object (other than a door) overlaps several rooms.",
              "At least two rooms each hold multi_room_min_share of the rectangle. Doors may straddle\n"
              "two rooms (straddling_classes); other objects belong to one room. Shrink or move it."},
+    LintRule{"FC310", "obstacle-cuts-off-room", S::kWarning,
+             "With the LiDAR obstacle objects painted, the robot cannot reach a room.",
+             "As FC307, but on the floor plan with the objects of lidar_obstacle classes painted in\n"
+             "(grown by lidar_obstacle_margin_m), as the beam-end model sees it: a room the robot\n"
+             "reaches from another one without them is cut off with them (or has no place left\n"
+             "where the robot fits). The objects in the room are named. Their rectangles are\n"
+             "probably drawn too large or across a passage; fix them, or clear the class's\n"
+             "lidar_obstacle flag."},
     LintRule{"FC401", "dynamic-class-object", S::kWarning, "An object of a dynamic class is in the map.",
              "Dynamic classes (people, chairs, cardboard by default, and every class marked\n"
              "dynamic) move; the paper excludes them from the semantic map and uses their\n"

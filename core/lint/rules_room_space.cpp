@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <set>
 
 #include <opencv2/imgproc.hpp>
@@ -89,34 +90,13 @@ void check_uncovered(LevelContext& level, const LintConfig& config, FindingSink&
 }
 
 void check_reachable(LevelContext& level, FindingSink& sink) {
-  const RoomCover& cover = level.rooms();
   const std::vector<Room>& rooms = level.level().rooms;
-  cv::Mat components;
-  cv::connectedComponents(level.fits_mask(), components, 8, CV_32S);
-  std::vector<std::set<int>> parts(rooms.size());  // components inside each room
-  std::map<int, std::set<size_t>> rooms_of;        // rooms each component reaches
+  const std::vector<RoomReach> reach = room_reach(level, level.fits_mask(), false);
   for (size_t r = 0; r < rooms.size(); ++r) {
-    for (const CellSpan& s : cover.spans[r]) {
-      const int* row = components.ptr<int>(s.row);
-      for (int c = s.col_begin; c < s.col_end; ++c) {
-        if (row[c] == 0) continue;
-        parts[r].insert(row[c]);
-        rooms_of[row[c]].insert(r);
-      }
-    }
-  }
-  const auto with_space = std::count_if(parts.begin(), parts.end(), [](const auto& p) { return !p.empty(); });
-  for (size_t r = 0; r < rooms.size(); ++r) {
-    if (rooms[r].region.size() < 3 || cover.spans[r].empty()) continue;
-    if (parts[r].empty()) {
+    if (reach[r] == RoomReach::kNoSpace) {
       sink.add(rule::kRoomUnreachable, "the robot fits nowhere in " + room_label(rooms[r]),
                room_place(level, r));
-      continue;
-    }
-    if (with_space < 2) continue;
-    const bool linked =
-        std::any_of(parts[r].begin(), parts[r].end(), [&](int k) { return rooms_of[k].size() > 1; });
-    if (!linked) {
+    } else if (reach[r] == RoomReach::kIsolated) {
       sink.add(rule::kRoomUnreachable,
                room_label(rooms[r]) + " has no door gap wide enough for the robot to reach any other room",
                room_place(level, r));
@@ -125,6 +105,43 @@ void check_reachable(LevelContext& level, FindingSink& sink) {
 }
 
 }  // namespace
+
+std::vector<RoomReach> room_reach(LevelContext& level, const cv::Mat& fits, bool largest_part_only) {
+  const RoomCover& cover = level.rooms();
+  const std::vector<Room>& rooms = level.level().rooms;
+  cv::Mat components;
+  cv::connectedComponents(fits, components, 8, CV_32S);
+  std::vector<std::map<int, int>> parts(rooms.size());  // components inside each room: cells
+  std::map<int, std::set<size_t>> rooms_of;             // rooms each component reaches
+  for (size_t r = 0; r < rooms.size(); ++r) {
+    for (const CellSpan& s : cover.spans[r]) {
+      const int* row = components.ptr<int>(s.row);
+      for (int c = s.col_begin; c < s.col_end; ++c) {
+        if (row[c] == 0) continue;
+        ++parts[r][row[c]];
+        rooms_of[row[c]].insert(r);
+      }
+    }
+  }
+  const auto with_space = std::count_if(parts.begin(), parts.end(), [](const auto& p) { return !p.empty(); });
+  std::vector<RoomReach> out(rooms.size(), RoomReach::kNotChecked);
+  for (size_t r = 0; r < rooms.size(); ++r) {
+    if (rooms[r].region.size() < 3 || cover.spans[r].empty()) continue;
+    if (parts[r].empty()) {
+      out[r] = RoomReach::kNoSpace;
+      continue;
+    }
+    if (with_space < 2) continue;
+    const auto largest = std::max_element(parts[r].begin(), parts[r].end(),
+                                          [](const auto& a, const auto& b) { return a.second < b.second; });
+    const bool linked = largest_part_only ? rooms_of[largest->first].size() > 1
+                                          : std::any_of(parts[r].begin(), parts[r].end(), [&](const auto& p) {
+                                              return rooms_of[p.first].size() > 1;
+                                            });
+    out[r] = linked ? RoomReach::kLinked : RoomReach::kIsolated;
+  }
+  return out;
+}
 
 void check_room_space(LevelContext& level, const LintConfig& config, FindingSink& sink) {
   if (!level.has_grid()) return;
