@@ -144,6 +144,13 @@ void MapDocument::set_categories(std::vector<std::string> categories) {
   emit categoriesChanged();
 }
 
+void MapDocument::set_class_lidar_obstacle(const std::string& class_name, bool lidar_obstacle) {
+  ObjectClass* c = map_.find_class(class_name);
+  if (c == nullptr) return;
+  c->lidar_obstacle = lidar_obstacle;
+  emit classChanged(class_name);
+}
+
 void MapDocument::set_selected_objects(std::set<int> ids) {
   std::erase_if(ids, [this](int id) { return level().find_object(id) == nullptr; });
   if (ids == selected_objects_) return;

@@ -61,6 +61,7 @@ class MapDocument : public QObject {
   void set_room_region(int level, int id, const Polygon& region);
   void set_rooms(int level, std::vector<Room> rooms);
   void set_categories(std::vector<std::string> categories);
+  void set_class_lidar_obstacle(const std::string& class_name, bool lidar_obstacle);
 
   // --- Selection: document state, not part of the model and not undoable ---
   [[nodiscard]] const std::set<int>& selected_objects() const { return selected_objects_; }
@@ -75,6 +76,7 @@ class MapDocument : public QObject {
   void roomChanged(int level, int id);
   void roomsReset(int level);
   void categoriesChanged();
+  void classChanged(const std::string& class_name);  // a property of the class (not its name)
   void levelChanged(int level);
   void selectionChanged();
   void modifiedChanged(bool modified);

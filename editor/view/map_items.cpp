@@ -7,6 +7,7 @@
 #include <QFont>
 #include <QPen>
 
+#include "core/render/map_render.hpp"
 #include "editor/view/scene_coords.hpp"
 
 namespace floorcue::editor {
@@ -38,10 +39,11 @@ QPointF label_point(const QPolygonF& polygon) {
 
 ObjectItem::ObjectItem(int id) : id_(id) { setZValue(z::kObjects); }
 
-void ObjectItem::update_from(const Object& object, const QColor& color) {
+void ObjectItem::update_from(const Object& object, const QColor& color, bool lidar_obstacle) {
   const QRectF r = to_scene(object.rect);
   setRect(r);
   color_ = color;
+  lidar_obstacle_ = lidar_obstacle;
   // Small objects above big ones, so a chair on a table can still be clicked.
   setZValue(z::kObjects + 1.0 / (1.0 + r.width() * r.height()));
   set_highlighted(highlighted_);
@@ -52,7 +54,9 @@ void ObjectItem::set_highlighted(bool selected) {
   QColor fill = color_;
   fill.setAlpha(selected ? 170 : 110);
   setBrush(fill);
-  setPen(selected ? cosmetic_pen(QColor(20, 110, 255), 2.5) : cosmetic_pen(color_.darker(160), 1.2));
+  // kObstacleOutline (core/render/map_render.hpp) times the normal outline for LiDAR obstacles.
+  const double outline_px = lidar_obstacle_ ? kObstacleOutline * 1.2 : 1.2;
+  setPen(selected ? cosmetic_pen(QColor(20, 110, 255), 2.5) : cosmetic_pen(color_.darker(160), outline_px));
 }
 
 RoomItem::RoomItem(int id) : id_(id) { setZValue(z::kRooms); }

@@ -18,18 +18,22 @@ inline constexpr double kOverlay = 10;
 inline constexpr double kHandles = 20;
 }  // namespace z
 
-// One object rectangle, filled with its class colour. Display only: the tools decide what a
-// click means and the document decides what the object is.
+// One object rectangle, filled with its class colour; a LiDAR obstacle (its class's
+// lidar_obstacle flag) gets an outline three times as thick, as in `floorcue render`.
+// Display only: the tools decide what a click means and the document decides what the
+// object is.
 class ObjectItem final : public QGraphicsRectItem {
  public:
   explicit ObjectItem(int id);
   [[nodiscard]] int id() const { return id_; }
-  void update_from(const Object& object, const QColor& color);
+  void update_from(const Object& object, const QColor& color, bool lidar_obstacle = false);
   void set_highlighted(bool selected);
+  [[nodiscard]] bool lidar_obstacle() const { return lidar_obstacle_; }
 
  private:
   int id_;
   QColor color_;
+  bool lidar_obstacle_ = false;
   bool highlighted_ = false;
 };
 

@@ -5,6 +5,7 @@
 #include <QGraphicsPixmapItem>
 #include <QPen>
 
+#include "core/map/lidar_obstacles.hpp"
 #include "editor/document/map_document.hpp"
 #include "editor/view/floor_plan_image.hpp"
 #include "editor/view/map_items.hpp"
@@ -27,6 +28,11 @@ MapScene::MapScene(MapDocument* document, QObject* parent) : QGraphicsScene(pare
   });
   connect(document_, &MapDocument::categoriesChanged, this, &MapScene::rebuild_rooms);
   connect(document_, &MapDocument::levelChanged, this, &MapScene::rebuild);
+  connect(document_, &MapDocument::classChanged, this, [this](const std::string& class_name) {
+    for (const Object& o : document_->level().objects) {
+      if (o.class_name == class_name) update_object(o.id);
+    }
+  });
   connect(document_, &MapDocument::selectionChanged, this, &MapScene::update_selection);
   rebuild();
 }
@@ -84,7 +90,8 @@ void MapScene::update_object(int id) {
     item = new ObjectItem(id);
     addItem(item);
   }
-  item->update_from(*object, class_color(document_->map(), object->class_name));
+  item->update_from(*object, class_color(document_->map(), object->class_name),
+                    is_lidar_obstacle(document_->map(), *object));
   item->setVisible(class_visible(object->class_name));
   item->set_highlighted(document_->selected_objects().contains(id));
 }

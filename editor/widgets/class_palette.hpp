@@ -4,6 +4,7 @@
 
 #include <QWidget>
 
+class QCheckBox;
 class QListWidget;
 class QListWidgetItem;
 
@@ -14,6 +15,8 @@ class MapScene;
 
 // The classes of the map with their colours (as MAPhisto's palette): the selected class is
 // the one new objects get; each class's check box shows or hides its objects; All / None.
+// "LiDAR obstacle" below the list shows and sets (undoably) whether the selected class's
+// objects go into the beam-end model's distance transform.
 class ClassPalette final : public QWidget {
   Q_OBJECT
 
@@ -31,10 +34,13 @@ class ClassPalette final : public QWidget {
  private:
   void rebuild();
   void on_item_changed(QListWidgetItem* item);
+  void update_obstacle_box();
+  void on_obstacle_toggled(bool checked);
 
   MapDocument* document_ = nullptr;
   MapScene* scene_ = nullptr;
   QListWidget* list_;
+  QCheckBox* obstacle_;
   bool updating_ = false;
 };
 

@@ -1,4 +1,5 @@
 // Lint panel, class palette, status bar, zoom, room editing, segmentation and MAPhisto files.
+#include <QCheckBox>
 #include <QLabel>
 #include <QTreeWidget>
 #include <QUndoStack>
@@ -7,6 +8,7 @@
 #include "editor/app/file_controller.hpp"
 #include "editor/document/lint_runner.hpp"
 #include "editor/document/map_document.hpp"
+#include "editor/view/map_items.hpp"
 #include "editor/view/map_scene.hpp"
 #include "editor/widgets/class_palette.hpp"
 #include "editor/widgets/lint_panel.hpp"
@@ -106,6 +108,38 @@ class TestPanels : public QObject {
     window_->scene()->set_class_visible("table", false);
     QCOMPARE(window_->scene()->object_at(table), -1);
     QCOMPARE(window_->scene()->object_at(to_scene(Point2{3.0, 2.0})), 1);  // the door stays
+  }
+
+  void paletteMakesAClassALidarObstacleUndoably() {
+    auto* box = window_->palette()->findChild<QCheckBox*>("lidarObstacle");
+    QVERIFY(box != nullptr);
+    const auto table_item = [this]() -> ObjectItem* {
+      for (QGraphicsItem* i : window_->scene()->items()) {
+        if (auto* o = dynamic_cast<ObjectItem*>(i); o != nullptr && o->id() == 2) return o;
+      }
+      return nullptr;
+    };
+    window_->palette()->set_current_class("table");
+    QVERIFY(!box->isChecked());
+    QVERIFY(table_item() != nullptr && !table_item()->lidar_obstacle());
+    const double thin_px = table_item()->pen().widthF();
+    box->click();
+    QVERIFY(doc()->map().find_class("table")->lidar_obstacle);
+    QVERIFY(doc()->is_modified());
+    QVERIFY(table_item()->lidar_obstacle());  // the view draws it as render does: thick outline
+    QCOMPARE(table_item()->pen().widthF(), 3 * thin_px);
+    QCOMPARE(doc()->undo_stack()->undoText(), QStringLiteral("Make table a LiDAR obstacle"));
+    key(Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(!doc()->map().find_class("table")->lidar_obstacle);
+    QVERIFY(!box->isChecked());
+    QVERIFY(!table_item()->lidar_obstacle());
+    QVERIFY(!doc()->is_modified());
+    // Another class's box shows that class's flag.
+    doc()->undo_stack()->redo();
+    window_->palette()->set_current_class("door");
+    QVERIFY(!box->isChecked());
+    window_->palette()->set_current_class("table");
+    QVERIFY(box->isChecked());
   }
 
   void statusBarShowsWorldCellAndRoomUnderTheCursor() {
