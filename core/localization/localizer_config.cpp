@@ -43,6 +43,7 @@ void read_lidar(const Json& l, LidarSection& out) {
     out.beam_end.obstacles =
         it->get<std::string>() == "occupied" ? EdtObstacles::kOccupied : EdtObstacles::kBoundary;
   }
+  read(l, "obstacle_margin_m", out.obstacle_margin_m);
   read(l, "max_beams", out.max_beams);
   read(l, "mask_dynamic", out.mask_dynamic);
   read(l, "mask_max_age_s", out.mask_max_age_s);
@@ -158,6 +159,7 @@ Json to_json(const LocalizerConfig& c) {
       {"sigma_obs_m", c.lidar.beam_end.sigma_obs_m},
       {"r_max_m", c.lidar.beam_end.r_max_m},
       {"obstacles", c.lidar.beam_end.obstacles == EdtObstacles::kBoundary ? "boundary" : "occupied"},
+      {"obstacle_margin_m", c.lidar.obstacle_margin_m},
       {"max_beams", c.lidar.max_beams},
       {"mask_dynamic", c.lidar.mask_dynamic},
       {"mask_max_age_s", c.lidar.mask_max_age_s}};
