@@ -96,6 +96,7 @@ TEST(VisibilityCache, ChangesVisibilityIgnoresKeepTheCacheValid) {
   map.levels[0].objects[2].rect.x_min_m += 0.3;          // nor a dynamic object
   map.levels[0].objects[2].rect.x_max_m += 0.3;
   map.levels[0].floor_plan.grid.set_value(1, 2, 10);     // a free value that is still free
+  for (ObjectClass& c : map.classes) c.lidar_obstacle = !c.lidar_obstacle;  // nor LiDAR obstacles
   EXPECT_EQ(check_visibility_cache(file, map).status, CacheCheck::Status::kMatch)
       << check_visibility_cache(file, map).reason;
 }
