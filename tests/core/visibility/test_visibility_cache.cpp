@@ -43,7 +43,8 @@ std::string error_of(std::string_view bytes) {
 void fix_checksum(std::string& bytes) {
   const uLong crc = crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(bytes.data()),
                           static_cast<uInt>(bytes.size() - 4));
-  for (int i = 0; i < 4; ++i) bytes[bytes.size() - 4 + static_cast<size_t>(i)] = static_cast<char>(crc >> (8 * i));
+  for (int i = 0; i < 4; ++i)
+    bytes[bytes.size() - 4 + static_cast<size_t>(i)] = static_cast<char>(crc >> (8 * i));
 }
 
 TEST(VisibilityCache, RoundTripGivesTheSameMapsAndBytes) {
@@ -80,7 +81,8 @@ TEST(VisibilityCache, StaleCacheIsReportedWithTheReason) {
   renamed.classes[0].name = "basin";
   EXPECT_NE(check(renamed).reason.find("class list changed"), std::string::npos) << check(renamed).reason;
 
-  EXPECT_NE(check_visibility_cache(file, map, VisibilityConfig{.bins = 72}).reason.find("72"), std::string::npos);
+  EXPECT_NE(check_visibility_cache(file, map, VisibilityConfig{.bins = 72}).reason.find("72"),
+            std::string::npos);
   EXPECT_EQ(check_visibility_cache(file, map, VisibilityConfig{.bins = 36, .threads = 1}).status,
             CacheCheck::Status::kMatch);
 }
@@ -90,12 +92,12 @@ TEST(VisibilityCache, ChangesVisibilityIgnoresKeepTheCacheValid) {
   TempDir dir;
   const auto file = dir / "m.visibility";
   save_visibility_cache(file, build_all_levels(map, {}));
-  map.classes[1].color = {1, 2, 3};                      // colours do not matter
-  map.classes[1].confidence_threshold = 0.9;             // nor thresholds
-  map.levels[0].objects[1].rect.x_max_m -= 0.01;         // nor a move within the same cells
-  map.levels[0].objects[2].rect.x_min_m += 0.3;          // nor a dynamic object
+  map.classes[1].color = {1, 2, 3};               // colours do not matter
+  map.classes[1].confidence_threshold = 0.9;      // nor thresholds
+  map.levels[0].objects[1].rect.x_max_m -= 0.01;  // nor a move within the same cells
+  map.levels[0].objects[2].rect.x_min_m += 0.3;   // nor a dynamic object
   map.levels[0].objects[2].rect.x_max_m += 0.3;
-  map.levels[0].floor_plan.grid.set_value(1, 2, 10);     // a free value that is still free
+  map.levels[0].floor_plan.grid.set_value(1, 2, 10);                        // a free value that is still free
   for (ObjectClass& c : map.classes) c.lidar_obstacle = !c.lidar_obstacle;  // nor LiDAR obstacles
   EXPECT_EQ(check_visibility_cache(file, map).status, CacheCheck::Status::kMatch)
       << check_visibility_cache(file, map).reason;
@@ -192,7 +194,8 @@ TEST(VisibilityCache, MissingFileIsAnIoError) {
 }
 
 TEST(VisibilityCache, DefaultPathSitsBesideTheMap) {
-  EXPECT_EQ(default_visibility_cache_path("maps/office.floorcue.json"), std::filesystem::path("maps/office.visibility"));
+  EXPECT_EQ(default_visibility_cache_path("maps/office.floorcue.json"),
+            std::filesystem::path("maps/office.visibility"));
   EXPECT_EQ(default_visibility_cache_path("a/floor.config"), std::filesystem::path("a/floor.visibility"));
   TempDir dir;
   EXPECT_EQ(default_visibility_cache_path(dir.path()), dir.path() / "floor.visibility");
