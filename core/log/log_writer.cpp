@@ -29,33 +29,18 @@ Json header_json(const LogHeader& h) {
   if (!h.robot.empty()) j["robot"] = h.robot;
   if (!h.notes.empty()) j["notes"] = h.notes;
   j["lidars"] = Json::array();
-  for (const LidarInfo& l : h.lidars) {
-    j["lidars"].push_back({{"id", l.id},
-                           {"pose", pose_json(l.pose)},
-                           {"angle_min", l.angle_min_rad},
-                           {"angle_max", l.angle_max_rad},
-                           {"count", l.count},
-                           {"range_min", l.range_min_m},
-                           {"range_max", l.range_max_m}});
-  }
+  for (const LidarInfo& l : h.lidars) j["lidars"].push_back(sensor_json(l));
   j["cameras"] = Json::array();
-  for (const CameraInfo& c : h.cameras) {
-    j["cameras"].push_back({{"id", c.id},
-                            {"width", c.width_px},
-                            {"height", c.height_px},
-                            {"fx", c.fx_px},
-                            {"fy", c.fy_px},
-                            {"cx", c.cx_px},
-                            {"cy", c.cy_px},
-                            {"pose", pose_json(c.pose)}});
-  }
+  for (const CameraInfo& c : h.cameras) j["cameras"].push_back(sensor_json(c));
   return j;
 }
 
 struct RecordJson {
   const LogHeader& header;
 
-  Json operator()(const OdomRecord& r) const { return {{"type", "odom"}, {"t", r.t_s}, {"pose", pose_json(r.pose)}}; }
+  Json operator()(const OdomRecord& r) const {
+    return {{"type", "odom"}, {"t", r.t_s}, {"pose", pose_json(r.pose)}};
+  }
   Json operator()(const GroundTruthRecord& r) const {
     return {{"type", "ground_truth"}, {"t", r.t_s}, {"pose", pose_json(r.pose)}};
   }
@@ -65,8 +50,8 @@ struct RecordJson {
     }
     const LidarInfo& l = header.lidars[static_cast<size_t>(r.lidar)];
     if (r.ranges_m.size() != static_cast<size_t>(l.count)) {
-      throw Error("scan of lidar \"" + l.id + "\" has " + std::to_string(r.ranges_m.size()) + " ranges, the header says " +
-                  std::to_string(l.count));
+      throw Error("scan of lidar \"" + l.id + "\" has " + std::to_string(r.ranges_m.size()) +
+                  " ranges, the header says " + std::to_string(l.count));
     }
     Json ranges = Json::array();
     for (double v : r.ranges_m) ranges.push_back(std::isfinite(v) ? Json(v) : Json(nullptr));
@@ -74,14 +59,16 @@ struct RecordJson {
   }
   Json operator()(const DetectionsRecord& r) const {
     if (r.camera < 0 || static_cast<size_t>(r.camera) >= header.cameras.size()) {
-      throw Error("detections record refers to camera index " + std::to_string(r.camera) + ", not in the header");
+      throw Error("detections record refers to camera index " + std::to_string(r.camera) +
+                  ", not in the header");
     }
     Json objects = Json::array();
     for (const Detection& d : r.objects) {
-      objects.push_back({{"class", d.class_name},
-                         {"confidence", finite(d.confidence, "a confidence")},
-                         {"bbox", Json::array({finite(d.bbox_px[0], "a bbox"), finite(d.bbox_px[1], "a bbox"),
-                                               finite(d.bbox_px[2], "a bbox"), finite(d.bbox_px[3], "a bbox")})}});
+      objects.push_back(
+          {{"class", d.class_name},
+           {"confidence", finite(d.confidence, "a confidence")},
+           {"bbox", Json::array({finite(d.bbox_px[0], "a bbox"), finite(d.bbox_px[1], "a bbox"),
+                                 finite(d.bbox_px[2], "a bbox"), finite(d.bbox_px[3], "a bbox")})}});
     }
     return {{"type", "detections"},
             {"t", r.t_s},
@@ -111,7 +98,8 @@ void LogWriter::write(const LogRecord& record) {
   const double t_s = record_time_s(record);
   if (!std::isfinite(t_s)) throw Error("record time is not finite", {out_.path().string()});
   if (t_s < last_t_s_) {
-    throw Error("records must not go back in time: t = " + std::to_string(t_s) + " after " + std::to_string(last_t_s_),
+    throw Error("records must not go back in time: t = " + std::to_string(t_s) + " after " +
+                    std::to_string(last_t_s_),
                 {out_.path().string()});
   }
   out_.write(to_log_line(record, header_) + "\n");
@@ -119,5 +107,20 @@ void LogWriter::write(const LogRecord& record) {
 }
 
 void LogWriter::close() { out_.commit(); }
+
+nlohmann::ordered_json sensor_json(const LidarInfo& l) {
+  return {{"id", l.id},
+          {"pose", pose_json(l.pose)},
+          {"angle_min", l.angle_min_rad},
+          {"angle_max", l.angle_max_rad},
+          {"count", l.count},
+          {"range_min", l.range_min_m},
+          {"range_max", l.range_max_m}};
+}
+
+nlohmann::ordered_json sensor_json(const CameraInfo& c) {
+  return {{"id", c.id},    {"width", c.width_px}, {"height", c.height_px}, {"fx", c.fx_px},
+          {"fy", c.fy_px}, {"cx", c.cx_px},       {"cy", c.cy_px},         {"pose", pose_json(c.pose)}};
+}
 
 }  // namespace floorcue

@@ -4,6 +4,8 @@
 #include <limits>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "core/log/atomic_stream.hpp"
 #include "core/log/log_records.hpp"
 
@@ -13,6 +15,10 @@ namespace floorcue {
 // printed in the shortest form that reads back to the same double; a NaN range is null.
 [[nodiscard]] std::string to_log_line(const LogHeader& header);
 [[nodiscard]] std::string to_log_line(const LogRecord& record, const LogHeader& header);
+
+// One sensor as the header describes it (also the form of a sensor rig file's sensors).
+[[nodiscard]] nlohmann::ordered_json sensor_json(const LidarInfo& lidar);
+[[nodiscard]] nlohmann::ordered_json sensor_json(const CameraInfo& camera);
 
 // Writes a log v1 file: gzip-compressed when the name ends in ".gz", plain JSON Lines
 // otherwise. The bytes go to a temporary file in the same folder, which close() renames over

@@ -8,6 +8,7 @@
 #include "core/common/error.hpp"
 #include "core/common/json_text.hpp"
 #include "core/common/schema.hpp"
+#include "core/log/log_writer.hpp"
 
 namespace floorcue::sim {
 
@@ -22,7 +23,6 @@ void read(const Json& j, const char* key, T& out) {
 }
 
 Pose2 pose_of(const Json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
-Json json_of(const Pose2& p) { return Json::array({p.x_m, p.y_m, p.yaw_rad}); }
 
 }  // namespace
 
@@ -161,29 +161,10 @@ Json to_json(const SensorRig& rig) {
   j["speed_mps"] = rig.speed_mps;
   j["turn_rate_rad_s"] = rig.turn_rate_rad_s;
   j["rates_hz"] = {{"odometry", rig.odometry_hz}, {"lidar", rig.lidar_hz}, {"camera", rig.camera_hz}};
-  Json lidars = Json::array();
-  for (const LidarInfo& l : rig.lidars) {
-    lidars.push_back({{"id", l.id},
-                      {"pose", json_of(l.pose)},
-                      {"angle_min", l.angle_min_rad},
-                      {"angle_max", l.angle_max_rad},
-                      {"count", l.count},
-                      {"range_min", l.range_min_m},
-                      {"range_max", l.range_max_m}});
-  }
-  j["lidars"] = lidars;
-  Json cameras = Json::array();
-  for (const CameraInfo& c : rig.cameras) {
-    cameras.push_back({{"id", c.id},
-                       {"width", c.width_px},
-                       {"height", c.height_px},
-                       {"fx", c.fx_px},
-                       {"fy", c.fy_px},
-                       {"cx", c.cx_px},
-                       {"cy", c.cy_px},
-                       {"pose", json_of(c.pose)}});
-  }
-  j["cameras"] = cameras;
+  j["lidars"] = Json::array();
+  for (const LidarInfo& l : rig.lidars) j["lidars"].push_back(sensor_json(l));
+  j["cameras"] = Json::array();
+  for (const CameraInfo& c : rig.cameras) j["cameras"].push_back(sensor_json(c));
   const OdometryNoise& o = rig.odometry;
   j["odometry_noise"] = {{"translation_noise", o.translation_noise},
                          {"rotation_noise", o.rotation_noise},

@@ -6,20 +6,10 @@
 
 #include "core/localization/random.hpp"
 #include "tests/core/localization/synthetic_world.hpp"
+#include "tests/core/sim/reference_ray_march.hpp"
 
 namespace floorcue::sim {
 namespace {
-
-// The plain reference: march in 1 mm steps until the first occupied cell.
-double march(const OccupancyGrid& g, const Point2& from, double angle, double max_range) {
-  const Point2 dir(std::cos(angle), std::sin(angle));
-  for (double r = 0.0; r <= max_range; r += 0.001) {
-    const Eigen::Vector2i c = g.world_to_cell(from + r * dir);
-    if (!g.contains(c.x(), c.y())) return kNoReturn;
-    if (g.state(c.x(), c.y()) == CellState::kOccupied) return r;
-  }
-  return kNoReturn;
-}
 
 TEST(RayCast, AgreesWithFineRayMarchingOnRandomRays) {
   const SemanticMap map = test::make_office_map();
@@ -32,7 +22,7 @@ TEST(RayCast, AgreesWithFineRayMarchingOnRandomRays) {
     if (!g.is_free(c.x(), c.y())) continue;
     const double angle = rng.uniform(-3.2, 3.2);
     const double fast = cast_ray(g, from, angle, 30.0);
-    const double slow = march(g, from, angle, 30.0);
+    const double slow = test::march_ray(g, from, angle, 30.0);
     ASSERT_EQ(std::isnan(fast), std::isnan(slow)) << "ray " << i;
     if (!std::isnan(fast)) {
       EXPECT_NEAR(fast, slow, 0.0011)

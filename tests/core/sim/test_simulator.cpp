@@ -10,6 +10,7 @@
 #include "core/sim/ray_cast.hpp"
 #include "core/sim/route.hpp"
 #include "tests/core/localization/synthetic_world.hpp"
+#include "tests/core/sim/reference_ray_march.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace floorcue::sim {
@@ -74,16 +75,6 @@ Pose2 truth_at(const std::vector<LogRecord>& records, double t) {
   return {};
 }
 
-double march(const OccupancyGrid& g, const Point2& from, double angle, double max_range) {
-  const Point2 dir(std::cos(angle), std::sin(angle));
-  for (double r = 0.0; r <= max_range; r += 0.001) {
-    const Eigen::Vector2i c = g.world_to_cell(from + r * dir);
-    if (!g.contains(c.x(), c.y())) return kNoReturn;
-    if (g.state(c.x(), c.y()) == CellState::kOccupied) return r;
-  }
-  return kNoReturn;
-}
-
 TEST(Simulator, LidarAtTheTruePoseMatchesAFreshRayCast) {
   const SemanticMap map = office_without_furniture();
   const OccupancyGrid& g = map.levels[0].floor_plan.grid;
@@ -96,7 +87,7 @@ TEST(Simulator, LidarAtTheTruePoseMatchesAFreshRayCast) {
     const Pose2 sensor = compose(truth_at(rec.records, scan->t_s), l.pose);
     for (int b = 0; b < l.count; b += 13) {
       const double expected =
-          march(g, {sensor.x_m, sensor.y_m}, sensor.yaw_rad + l.beam_angle_rad(b), l.range_max_m);
+          test::march_ray(g, {sensor.x_m, sensor.y_m}, sensor.yaw_rad + l.beam_angle_rad(b), l.range_max_m);
       const double got = scan->ranges_m[static_cast<size_t>(b)];
       ASSERT_EQ(std::isnan(got), std::isnan(expected) || expected < l.range_min_m)
           << "t " << scan->t_s << " beam " << b;
