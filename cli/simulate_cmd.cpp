@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -36,17 +37,17 @@ struct SimulateOptions {
   bool quiet = false;
 };
 
-// --world is either a world file (format floorcue-sim-world) or a map that stands for the
-// true world.
-bool is_world_config(const std::string& path) {
+// --world is either a world file (format floorcue-sim-world), returned parsed, or a map that
+// stands for the true world (nullopt).
+std::optional<sim::WorldConfig> world_config_at(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) return false;
+  if (std::filesystem::is_directory(path, ec)) return std::nullopt;
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("cannot read the world", {path});
   std::ostringstream text;
   text << in.rdbuf();
-  const std::string s = text.str();
-  return s.find("\"floorcue-sim-world\"") != std::string::npos;
+  if (text.str().find("\"floorcue-sim-world\"") == std::string::npos) return std::nullopt;
+  return sim::parse_world_config(text.str(), path);
 }
 
 int run_simulate(const SimulateOptions& o) {
@@ -66,8 +67,8 @@ int run_simulate(const SimulateOptions& o) {
   print_import_warnings(loaded, std::cerr);
   std::optional<LoadedMap> world_map;
   if (!o.world.empty()) {
-    if (is_world_config(o.world)) {
-      config.world = sim::load_world_config(o.world);
+    if (std::optional<sim::WorldConfig> world = world_config_at(o.world)) {
+      config.world = *world;
     } else {
       // A map of the true world: its objects are where they really are.
       world_map = load_map_input(o.world);

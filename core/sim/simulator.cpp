@@ -105,7 +105,7 @@ struct Camera {
 class DetectorSim {
  public:
   DetectorSim(const SemanticMap& map, const World& world, const DetectorModel& model, double person_radius_m)
-      : map_(map), world_(world), model_(model), person_radius_m_(person_radius_m) {
+      : world_(world), model_(model), person_radius_m_(person_radius_m) {
     for (const ObjectClass& c : map.classes) {
       if (!c.dynamic) static_classes_.push_back(c.name);
       if (c.name == "person" || c.name == "people") person_class_ = c.name;
@@ -200,7 +200,6 @@ class DetectorSim {
                     round_to_step(v_max, 0.1)}});
   }
 
-  const SemanticMap& map_;
   const World& world_;
   DetectorModel model_;
   double person_radius_m_;
