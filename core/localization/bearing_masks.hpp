@@ -1,9 +1,10 @@
 #pragma once
 
-#include <algorithm>
-#include <bit>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
+
+#include "core/visibility/bin_mask.hpp"
 
 namespace floorcue {
 
@@ -47,31 +48,11 @@ class BearingMasks {
   // with two bit scans.
   [[nodiscard]] float best_cosine(int col, int row, int class_index, double bearing_rad) const;
 
-  // The same for the hot loop: `t` is the bearing in bins, already in [0, bins). The cosine of
-  // the angular distance to the nearest visible bin comes from a table (kCosSteps entries over
-  // half a turn, linearly interpolated: error below 1e-7), so no trigonometry is needed.
-  [[nodiscard]] float best_cosine_at(uint64_t mask, double t) const {
-    if (mask == 0) return kNotVisible;
-    const int below = std::min(static_cast<int>(t), bins_ - 1);  // bin at or just below the bearing
-    const int above = below + 1 == bins_ ? 0 : below + 1;
-    // Nearest visible bin at or below `below`, wrapping around to the highest one.
-    const uint64_t low = below >= 63 ? mask : mask & ((uint64_t{2} << below) - 1);
-    const int i = 63 - std::countl_zero(low != 0 ? low : mask);
-    // Nearest visible bin at or above `above`, wrapping around to the lowest one.
-    const uint64_t high = mask >> above;
-    const int j = high != 0 ? above + std::countr_zero(high) : std::countr_zero(mask);
-    double di = t - i;  // bins from i up to the bearing, going round when i is above it
-    if (di < 0.0) di += bins_;
-    double dj = j - t;  // bins from the bearing up to j
-    if (dj < 0.0) dj += bins_;
-    const double d = (di < dj ? di : dj) * steps_per_bin_;  // [0, bins / 2] bins -> [0, kCosSteps]
-    const auto k = static_cast<size_t>(d);
-    const double f = d - static_cast<double>(k);
-    return static_cast<float>(cos_table_[k] + f * (cos_table_[k + 1] - cos_table_[k]));
+  // The same for the hot loop, for a world bearing given by turn_of(): the branch-free search
+  // of core/visibility/bin_mask.hpp, and the cosine from a table.
+  [[nodiscard]] float best_cosine_at(uint64_t mask, uint32_t turn) const {
+    return mask == 0 ? kNotVisible : cosine_(nearest_bin_distance(mask, bins_, turn));
   }
-  static constexpr int kCosSteps = 4096;
-
-  [[nodiscard]] double bins_per_rad() const { return bins_per_rad_; }
 
  private:
   [[nodiscard]] size_t index(int col, int row, int class_index) const {
@@ -84,10 +65,8 @@ class BearingMasks {
   int height_ = 0;
   int bins_ = 0;
   int classes_ = 0;
-  double bins_per_rad_ = 0.0;
   std::vector<uint64_t> masks_;
-  double steps_per_bin_ = 0.0;     // kCosSteps / (bins / 2)
-  std::vector<double> cos_table_;  // cos(pi m / kCosSteps), m = 0..kCosSteps + 1
+  BinCosineTable cosine_;
 };
 
 }  // namespace floorcue

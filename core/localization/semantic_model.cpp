@@ -44,20 +44,20 @@ void SemanticModel::reweight(ParticleSet& particles, size_t begin, size_t end,
                              const std::vector<SemanticCue>& cues) const {
   const size_t k_cues = cues.size();
   if (k_cues == 0) return;
-  const double bins = masks_.bins();
-  const double bins_per_rad = masks_.bins_per_rad();
   const double penalty = config_.not_visible_distance;
   const double inv_k = 1.0 / static_cast<double>(k_cues);
   // The masks of a particle's cell are a likely cache miss (the map is megabytes, particles
   // are scattered): ask for the cell a few particles ahead while this one is computed.
   constexpr size_t kAhead = 8;
-  // Flat index of particle i's cell, -1 off the grid.
+  // Flat index of particle i's cell, -1 off the grid (or not a number). floor(v) is in
+  // [0, n) exactly when v is, so a truncation does.
+  const double width = width_;
+  const double height = height_;
   const auto cell_index = [&](size_t i) -> long {
-    const int col = static_cast<int>(std::floor((particles.x_m[i] - origin_x_m_) * cells_per_m_));
-    const int row =
-        height_ - 1 - static_cast<int>(std::floor((particles.y_m[i] - origin_y_m_) * cells_per_m_));
-    if (col < 0 || row < 0 || col >= width_ || row >= height_) return -1;
-    return static_cast<long>(row) * width_ + col;
+    const double fx = (particles.x_m[i] - origin_x_m_) * cells_per_m_;
+    const double fy = (particles.y_m[i] - origin_y_m_) * cells_per_m_;
+    if (!(fx >= 0.0 && fx < width && fy >= 0.0 && fy < height)) return -1;
+    return static_cast<long>(height_ - 1 - static_cast<int>(fy)) * width_ + static_cast<int>(fx);
   };
   for (size_t i = begin; i < end; ++i) {
     if (i + kAhead < end) {
@@ -73,16 +73,9 @@ void SemanticModel::reweight(ParticleSet& particles, size_t begin, size_t end,
       const uint64_t* cell = masks_.cell(static_cast<size_t>(here));
       for (size_t k = 0; k < k_cues; ++k) {
         const uint64_t mask = cell[cues[k].class_index];
-        if (mask == 0) {
-          sum_d += penalty;
-          continue;
-        }
-        // World bearing theta + b^ in bins, brought into [0, bins): both angles are in (-pi, pi].
-        double t = (yaw + cues[k].bearing_rad) * bins_per_rad;
-        if (t < 0.0) t += bins;
-        if (t >= bins) t -= bins;
-        if (!(t >= 0.0 && t < bins)) t = 0.0;                                // rounding up to exactly `bins`
-        sum_d += 1.0 - static_cast<double>(masks_.best_cosine_at(mask, t));  // Eq. (4)
+        // World bearing theta + b^ as a fraction of a turn (both angles are in (-pi, pi]).
+        const float cosine = masks_.best_cosine_at(mask, turn_of(yaw + cues[k].bearing_rad));
+        sum_d += mask == 0 ? penalty : 1.0 - static_cast<double>(cosine);  // Eq. (4)
       }
     }
     particles.weight[i] *= std::exp(-sum_d * inv_k);  // Eq. (5) and (6)

@@ -1,6 +1,7 @@
 #include "core/visibility/bin_mask.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 namespace floorcue {
@@ -37,16 +38,6 @@ int lowest_above(const BinMask& m, int k) {
 int highest_set(const BinMask& m) { return m.hi != 0 ? 64 + highest_bit(m.hi) : highest_bit(m.lo); }
 int lowest_set(const BinMask& m) { return m.lo != 0 ? std::countr_zero(m.lo) : 64 + std::countr_zero(m.hi); }
 
-// cos(x) for 0 <= x <= pi: -sin(x - pi/2) by its Taylor series to degree 13, whose error
-// (< 1e-9 on [-pi/2, pi/2]) is far below float precision. About 8 multiplications.
-double cos_0_pi(double x) {
-  const double y = x - std::numbers::pi / 2;
-  const double y2 = y * y;
-  const double s =
-      y * (1 + y2 * (-1.0 / 6 + y2 * (1.0 / 120 + y2 * (-1.0 / 5040 + y2 * (1.0 / 362880 + y2 * (-1.0 / 39916800 + y2 / 6227020800.0))))));
-  return -s;
-}
-
 }  // namespace
 
 NearestBins nearest_set_bins(const BinMask& mask, int bins, int k0) {
@@ -65,6 +56,19 @@ float best_cosine_in_mask(const BinMask& mask, int bins, double position_bins) {
   // cos decreases on [0, pi]: the nearest visible bin gives the best cosine.
   const double distance_bins = std::min(frac + n.below, n.above - frac);
   return static_cast<float>(cos_0_pi(distance_bins * (2 * std::numbers::pi / bins)));
+}
+
+BinCosineTable::BinCosineTable(int bins) {
+  constexpr int kStepsPerTurn = 8192;
+  steps_per_bin_ = static_cast<uint64_t>((kStepsPerTurn + bins - 1) / bins);
+  const uint64_t steps_per_turn = steps_per_bin_ * static_cast<uint64_t>(bins);
+  // Half a turn, plus one entry so that interpolating at exactly half a turn stays inside.
+  const size_t half_turn = steps_per_turn / 2;
+  table_.reserve(half_turn + 2);
+  for (size_t m = 0; m <= half_turn + 1; ++m) {
+    table_.push_back(static_cast<float>(
+        std::cos(2 * std::numbers::pi * static_cast<double>(m) / static_cast<double>(steps_per_turn))));
+  }
 }
 
 }  // namespace floorcue

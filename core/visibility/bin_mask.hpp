@@ -1,7 +1,10 @@
 #pragma once
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
+#include <numbers>
+#include <vector>
 
 namespace floorcue {
 
@@ -48,5 +51,74 @@ struct NearestBins {
 // (0 <= position < bins) and any bin of the non-empty `mask`: paper Eq. (4) inner term,
 // max_b cos(angle(b) - bearing). Allocation-free, constant time.
 [[nodiscard]] float best_cosine_in_mask(const BinMask& mask, int bins, double position_bins);
+
+// The fast path for masks of one word (bins <= 64), used by the localizer's inner loop and by
+// VisibilityMap::best_cosine. Angles are fractions of a turn in 32-bit fixed point (2^32 = one
+// turn), so adding two of them wraps around by itself.
+[[nodiscard]] inline uint32_t turn_of(double rad) {
+  constexpr double kTurn = 2 * std::numbers::pi;
+  constexpr double kUnitsPerRad = 4294967296.0 / kTurn;
+  if (!(std::abs(rad) < 1e9)) rad = std::isfinite(rad) ? std::fmod(rad, kTurn) : 0.0;
+  return static_cast<uint32_t>(static_cast<int64_t>(rad * kUnitsPerRad));
+}
+
+// Distance from the bearing `turn` to the nearest bin of `mask`, in 32.32 fixed-point bins
+// (at most bins / 2). `mask` must be non-zero with no bit at or above `bins` (1..64).
+// Branch-free: rotating the bin at or below the bearing to the top, the leading zeros count
+// down to the nearest set bin; rotating the bin above it to the bottom, the trailing zeros
+// count up. Going round through bits bins..63, which are clear, lands on a real bin.
+[[nodiscard]] inline uint64_t nearest_bin_distance(uint64_t mask, int bins, uint32_t turn) {
+  const uint64_t t = uint64_t{turn} * static_cast<uint64_t>(bins);  // the bearing in 32.32 bins
+  const int k0 = static_cast<int>(t >> 32);                         // bin at or just below it
+  const auto frac = static_cast<int64_t>(t & 0xFFFFFFFFU);
+  const int below = (k0 - std::countl_zero(std::rotl(mask, 63 - k0))) & 63;
+  const int above = (k0 + 1 + std::countr_zero(std::rotr(mask, k0 + 1))) & 63;
+  int down = k0 - below;  // whole bins from `below` up to k0, going round when it is above k0
+  down += (down >> 31) & bins;
+  int up = above - k0;  // whole bins from k0 up to `above`, going round when it is not above k0
+  up += ((up - 1) >> 31) & bins;
+  const int64_t d_down = (int64_t{down} << 32) + frac;
+  const int64_t d_up = (int64_t{up} << 32) - frac;
+  return static_cast<uint64_t>(d_down < d_up ? d_down : d_up);
+}
+
+// cos(x) for 0 <= x <= pi to far below float precision, as -sin(x - pi/2) by its Taylor
+// series to degree 13 (error < 1e-9 on [-pi/2, pi/2]); about 8 multiplications.
+[[nodiscard]] inline double cos_0_pi(double x) {
+  const double y = x - std::numbers::pi / 2;
+  const double y2 = y * y;
+  const double s =
+      y * (1 + y2 * (-1.0 / 6 +
+                     y2 * (1.0 / 120 + y2 * (-1.0 / 5040 + y2 * (1.0 / 362880 + y2 * (-1.0 / 39916800 +
+                                                                                      y2 / 6227020800.0))))));
+  return -s;
+}
+
+// best_cosine_in_mask for a one-word mask and a bearing given by turn_of().
+[[nodiscard]] inline float best_cosine_in_word(uint64_t mask, int bins, uint32_t turn) {
+  const double radians_per_unit = 2 * std::numbers::pi / 4294967296.0 / bins;
+  return static_cast<float>(
+      cos_0_pi(static_cast<double>(nearest_bin_distance(mask, bins, turn)) * radians_per_unit));
+}
+
+// cos of a distance given by nearest_bin_distance(), from a table of about 8,192 entries over
+// a turn, linearly interpolated (error below 1e-7): the localizer's inner loop, where this is
+// faster than cos_0_pi.
+class BinCosineTable {
+ public:
+  BinCosineTable() = default;
+  explicit BinCosineTable(int bins);  // 1..64
+
+  [[nodiscard]] float operator()(uint64_t distance) const {
+    const uint64_t steps = distance * steps_per_bin_;  // 32.32 table steps
+    const auto k = static_cast<size_t>(steps >> 32);
+    const float f = static_cast<float>(steps & 0xFFFFFFFFU) * 0x1p-32F;
+    return table_[k] + f * (table_[k + 1] - table_[k]);
+  }
+
+ private:
+  uint64_t steps_per_bin_ = 0;
+  std::vector<float> table_;  // cos(2 pi m / (bins * steps_per_bin)), m = 0..half a turn + 1
+};
 
 }  // namespace floorcue

@@ -35,9 +35,11 @@ double wrap_bins(double pos, int bins) {
 }
 
 // Boxes of footprints in one sorted list but not the other (multiset difference), deduplicated.
-std::vector<GridBox> changed_boxes(const std::vector<Footprint>& before, const std::vector<Footprint>& after) {
+std::vector<GridBox> changed_boxes(const std::vector<Footprint>& before,
+                                   const std::vector<Footprint>& after) {
   std::vector<Footprint> diff;
-  std::set_symmetric_difference(before.begin(), before.end(), after.begin(), after.end(), std::back_inserter(diff));
+  std::set_symmetric_difference(before.begin(), before.end(), after.begin(), after.end(),
+                                std::back_inserter(diff));
   std::vector<GridBox> boxes;
   for (const Footprint& f : diff) {
     if (std::find(boxes.begin(), boxes.end(), f.box) == boxes.end()) boxes.push_back(f.box);
@@ -73,7 +75,8 @@ void validate(const VisibilityConfig& config) {
     throw Error("visibility max_range_m must be a finite number >= 0 (0 = unlimited), got " +
                 std::to_string(config.max_range_m));
   }
-  if (config.threads < 0) throw Error("visibility threads must be >= 0, got " + std::to_string(config.threads));
+  if (config.threads < 0)
+    throw Error("visibility threads must be >= 0, got " + std::to_string(config.threads));
 }
 
 void VisibilityMap::set_inputs(const SemanticMap& map, size_t level_index, const VisibilityConfig& config) {
@@ -96,10 +99,12 @@ void VisibilityMap::set_inputs(const SemanticMap& map, size_t level_index, const
   objects_hash_ = footprints_content_hash(footprints_);
 }
 
-VisibilityMap VisibilityMap::build(const SemanticMap& map, size_t level_index, const VisibilityConfig& config) {
+VisibilityMap VisibilityMap::build(const SemanticMap& map, size_t level_index,
+                                   const VisibilityConfig& config) {
   VisibilityMap vis;
   vis.set_inputs(map, level_index, config);
-  const VisibilityRaster raster = VisibilityRaster::build(map.levels[level_index].floor_plan.grid, vis.footprints_);
+  const VisibilityRaster raster =
+      VisibilityRaster::build(map.levels[level_index].floor_plan.grid, vis.footprints_);
   VisibilityBuilder::compute_all(vis, raster, config.threads);
   return vis;
 }
@@ -129,7 +134,8 @@ bool VisibilityMap::modelled(int class_index) const {
 }
 
 const uint8_t* VisibilityMap::record(int col, int row) const {
-  const uint32_t o = offsets_[static_cast<size_t>(row) * static_cast<size_t>(width_) + static_cast<size_t>(col)];
+  const uint32_t o =
+      offsets_[static_cast<size_t>(row) * static_cast<size_t>(width_) + static_cast<size_t>(col)];
   return o == kEmptyCell ? nullptr : bands_[static_cast<size_t>(row / kBandRows)].data() + o;
 }
 
@@ -163,6 +169,7 @@ float VisibilityMap::best_cosine(int col, int row, int class_index, double beari
   if (!std::isfinite(bearing_rad)) return kNotVisible;
   const BinMask m = visible_bins(col, row, class_index);
   if (!m.any()) return kNotVisible;
+  if (bins_ <= 64) return best_cosine_in_word(m.lo, bins_, turn_of(bearing_rad));
   const double position = wrap_bins(bearing_rad * (bins_ / (2 * std::numbers::pi)), bins_);
   return best_cosine_in_mask(m, bins_, position);
 }
