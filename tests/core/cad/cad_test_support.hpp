@@ -21,16 +21,19 @@ namespace floorcue::test {
 }  // namespace floorcue::test
 
 // Skips when this build has no CAD support (no GDAL).
-#define FLOORCUE_REQUIRE_CAD()                                                        \
-  do {                                                                                \
-    if (!::floorcue::cad_support_available())                                         \
-      GTEST_SKIP() << "this build has no CAD support (GDAL not found); skipping";     \
+#define FLOORCUE_REQUIRE_CAD()                                                    \
+  do {                                                                            \
+    if (!::floorcue::cad_support_available())                                     \
+      GTEST_SKIP() << "this build has no CAD support (GDAL not found); skipping"; \
   } while (0)
 
-// Skips when the ezdxf drawings cannot be made (python3-ezdxf missing) or there is no CAD support.
-#define FLOORCUE_REQUIRE_EZDXF_DRAWINGS()                                                          \
-  do {                                                                                             \
-    FLOORCUE_REQUIRE_CAD();                                                                        \
-    if (::floorcue::test::cad_drawings_dir().empty())                                              \
-      GTEST_SKIP() << "python3 with ezdxf (Debian python3-ezdxf) not available; skipping";         \
+// Skips when python3-ezdxf is missing or there is no CAD support; fails when ezdxf is there but
+// the drawings cannot be made (a broken generator must not pass as a skip).
+#define FLOORCUE_REQUIRE_EZDXF_DRAWINGS()                                                  \
+  do {                                                                                     \
+    FLOORCUE_REQUIRE_CAD();                                                                \
+    if (::floorcue::test::python_with_ezdxf().empty())                                     \
+      GTEST_SKIP() << "python3 with ezdxf (Debian python3-ezdxf) not available; skipping"; \
+    if (::floorcue::test::cad_drawings_dir().empty())                                      \
+      FAIL() << "ezdxf is there but make_drawings.py failed (its error is above)";         \
   } while (0)
