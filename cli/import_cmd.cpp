@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/import_rosbag_cmd.hpp"
 #include "cli/map_input.hpp"
 #include "core/map/maphisto.hpp"
 #include "core/map/native_format.hpp"
@@ -51,7 +52,8 @@ int run_import_maphisto(const ImportOptions& o) {
 }
 
 void register_import(CLI::App& app, Runner& run) {
-  CLI::App* sub = app.add_subcommand("import", "Convert a map from another format into a floorcue map");
+  CLI::App* sub =
+      app.add_subcommand("import", "Convert a map, or a ROS bag, from another format into floorcue's");
   sub->require_subcommand(1);
   auto o = std::make_shared<ImportOptions>();
   CLI::App* mh = sub->add_subcommand(
@@ -61,6 +63,7 @@ void register_import(CLI::App& app, Runner& run) {
   mh->add_option("path", o->path, "The MAPhisto folder or its floor.config")->required();
   mh->add_option("-o,--output", o->out, "The map to write (NAME.floorcue.json)")->required();
   mh->callback([o, &run] { run = [o] { return run_import_maphisto(*o); }; });
+  register_import_rosbag(*sub, run);
 }
 
 }  // namespace

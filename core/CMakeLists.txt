@@ -14,6 +14,50 @@ if(NOT GDAL_FOUND)
   list(FILTER FLOORCUE_CORE_SOURCES EXCLUDE REGEX "/core/cad/gdal/")
 endif()
 
+# ROS bag import (core/rosbag/, `floorcue import rosbag`), optional: ROS 1 bags through Debian's
+# rosbag_storage (librosbag-storage-dev; the message headers libsensor-msgs-dev, libnav-msgs-dev,
+# libgeometry-msgs-dev, libtf2-msgs-dev give the MD5s of the types read), ROS 2 bags through
+# sqlite3 (libsqlite3-dev). AUTO builds what it finds; ON fails when something is missing.
+set(FLOORCUE_ROSBAG AUTO CACHE STRING "ROS bag import: AUTO (when the libraries are found), ON or OFF")
+set_property(CACHE FLOORCUE_ROSBAG PROPERTY STRINGS AUTO ON OFF)
+set(FLOORCUE_ROS1_BAG OFF)
+set(FLOORCUE_ROS2_BAG OFF)
+if(NOT FLOORCUE_ROSBAG STREQUAL "OFF")
+  find_package(SQLite3 QUIET)
+  find_path(FLOORCUE_ROSBAG_INCLUDE rosbag/bag.h)
+  find_path(FLOORCUE_ROS_MSGS_INCLUDE sensor_msgs/LaserScan.h)
+  # Debian's rosbag_storage headers include ROS 2's pluginlib, which lives in per-package folders.
+  find_path(FLOORCUE_PLUGINLIB_INCLUDE pluginlib/class_loader.hpp PATH_SUFFIXES pluginlib)
+  set(FLOORCUE_ROS1_LIBS rosbag_storage roscpp_serialization rostime cpp_common console_bridge boost_filesystem)
+  set(FLOORCUE_ROS1_LIB_PATHS)
+  set(FLOORCUE_ROS1_FOUND ON)
+  foreach(lib ${FLOORCUE_ROS1_LIBS})
+    find_library(FLOORCUE_LIB_${lib} ${lib})
+    if(FLOORCUE_LIB_${lib})
+      list(APPEND FLOORCUE_ROS1_LIB_PATHS "${FLOORCUE_LIB_${lib}}")
+    else()
+      set(FLOORCUE_ROS1_FOUND OFF)
+    endif()
+  endforeach()
+  if(FLOORCUE_ROS1_FOUND AND FLOORCUE_ROSBAG_INCLUDE AND FLOORCUE_ROS_MSGS_INCLUDE AND FLOORCUE_PLUGINLIB_INCLUDE)
+    set(FLOORCUE_ROS1_BAG ON)
+  endif()
+  if(SQLite3_FOUND)
+    set(FLOORCUE_ROS2_BAG ON)
+  endif()
+  if(FLOORCUE_ROSBAG STREQUAL "ON" AND NOT (FLOORCUE_ROS1_BAG AND FLOORCUE_ROS2_BAG))
+    message(FATAL_ERROR "FLOORCUE_ROSBAG=ON but the ROS 1 bag libraries or sqlite3 are missing "
+                        "(see .ci/debian-packages.txt)")
+  endif()
+endif()
+message(STATUS "ROS bag import: ROS 1 ${FLOORCUE_ROS1_BAG}, ROS 2 ${FLOORCUE_ROS2_BAG}")
+if(NOT FLOORCUE_ROS1_BAG)
+  list(FILTER FLOORCUE_CORE_SOURCES EXCLUDE REGEX "/core/rosbag/ros1/")
+endif()
+if(NOT FLOORCUE_ROS2_BAG)
+  list(FILTER FLOORCUE_CORE_SOURCES EXCLUDE REGEX "/core/rosbag/ros2/")
+endif()
+
 # JSON Schemas are compiled in, so the binaries validate without finding files at run time.
 set(FLOORCUE_SCHEMA_CPP "${CMAKE_CURRENT_BINARY_DIR}/embedded_schemas.cpp")
 file(GLOB FLOORCUE_SCHEMAS CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/schemas/*.schema.json")
@@ -34,6 +78,23 @@ if(GDAL_FOUND)  # CAD drawing import, see above
   target_link_libraries(floorcue_core PRIVATE GDAL::GDAL)
   target_compile_definitions(floorcue_core PRIVATE FLOORCUE_HAVE_GDAL=1)
 endif()
+if(FLOORCUE_ROS1_BAG)  # ROS bag import, see above
+  get_filename_component(FLOORCUE_ROS_PREFIX_INCLUDE "${FLOORCUE_PLUGINLIB_INCLUDE}" DIRECTORY)
+  # Only the ROS 1 reader sees the ROS headers (as system headers: their warnings are not ours).
+  set(FLOORCUE_ROS1_INCLUDES "${FLOORCUE_ROSBAG_INCLUDE}" "${FLOORCUE_PLUGINLIB_INCLUDE}"
+      "${FLOORCUE_ROS_PREFIX_INCLUDE}/class_loader" "${FLOORCUE_ROS_PREFIX_INCLUDE}/rcpputils"
+      "${FLOORCUE_ROS_PREFIX_INCLUDE}/rcutils" "${FLOORCUE_ROS_PREFIX_INCLUDE}/ament_index_cpp")
+  list(REMOVE_ITEM FLOORCUE_ROS1_INCLUDES "/usr/include")  # -isystem of it breaks #include_next
+  list(TRANSFORM FLOORCUE_ROS1_INCLUDES PREPEND "-isystem")
+  set_source_files_properties(rosbag/ros1/ros1_bag.cpp PROPERTIES COMPILE_OPTIONS "${FLOORCUE_ROS1_INCLUDES}")
+  target_link_libraries(floorcue_core PRIVATE ${FLOORCUE_ROS1_LIB_PATHS})
+endif()
+if(FLOORCUE_ROS2_BAG)
+  target_link_libraries(floorcue_core PRIVATE SQLite::SQLite3)
+endif()
+# Only the file that says which readers were built depends on the choice (others stay cached).
+set_source_files_properties(rosbag/bag_reader.cpp PROPERTIES COMPILE_DEFINITIONS
+  "$<$<BOOL:${FLOORCUE_ROS1_BAG}>:FLOORCUE_HAVE_ROS1_BAG=1>;$<$<BOOL:${FLOORCUE_ROS2_BAG}>:FLOORCUE_HAVE_ROS2_BAG=1>")
 floorcue_set_warnings(floorcue_core)
 
 # The particle filter's and the visibility builder's inner loops gain about 2x from -O3 over
