@@ -5,9 +5,13 @@
 
 #include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <random>
 #include <sstream>
+#include <vector>
 
 namespace floorcue::test {
 
@@ -57,6 +61,22 @@ CommandResult run_floorcue(const std::string& args) {
   r.out = read_text(out);
   r.err = read_text(err);
   return r;
+}
+
+const std::string& python_with_module(const std::string& module) {
+  static std::map<std::string, std::string> found;
+  static std::mutex mutex;
+  const std::lock_guard lock(mutex);
+  if (const auto it = found.find(module); it != found.end()) return it->second;
+  std::vector<std::string> candidates;
+  if (const char* env = std::getenv("FLOORCUE_PYTHON")) candidates.emplace_back(env);
+  candidates.emplace_back("/usr/bin/python3");  // Debian's, with the python3-* packages; starts fast
+  candidates.emplace_back("python3");
+  for (const std::string& c : candidates) {
+    const std::string cmd = shell_quote(c) + " -c " + shell_quote("import " + module) + " >/dev/null 2>&1";
+    if (std::system(cmd.c_str()) == 0) return found[module] = c;
+  }
+  return found[module] = "";
 }
 
 void write_text(const std::filesystem::path& path, const std::string& text) {

@@ -37,6 +37,10 @@ struct CommandResult {
 // Runs the floorcue binary with `args` (a shell-quoted string, see shell_quote).
 [[nodiscard]] CommandResult run_floorcue(const std::string& args);
 
+// A Python 3 that can `import module` (FLOORCUE_PYTHON, /usr/bin/python3, python3 on PATH: the
+// PATH python may be one without Debian's python3-* modules), or "" when none can.
+[[nodiscard]] const std::string& python_with_module(const std::string& module);
+
 void write_text(const std::filesystem::path& path, const std::string& text);
 [[nodiscard]] std::string read_text(const std::filesystem::path& path);
 

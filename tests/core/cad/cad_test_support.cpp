@@ -8,36 +8,16 @@
 
 namespace floorcue::test {
 
-namespace {
-
-bool can_import_ezdxf(const std::string& python) {
-  const std::string cmd = "\"" + python + "\" -c \"import ezdxf\" >/dev/null 2>&1";
-  return std::system(cmd.c_str()) == 0;
-}
-
-}  // namespace
-
-const std::string& python_with_ezdxf() {
-  static const std::string found = [] {
-    std::vector<std::string> candidates;
-    if (const char* env = std::getenv("FLOORCUE_PYTHON")) candidates.emplace_back(env);
-    candidates.emplace_back("python3");
-    candidates.emplace_back("/usr/bin/python3");
-    for (const std::string& c : candidates) {
-      if (can_import_ezdxf(c)) return c;
-    }
-    return std::string();
-  }();
-  return found;
-}
+const std::string& python_with_ezdxf() { return python_with_module("ezdxf"); }
 
 const std::filesystem::path& cad_drawings_dir() {
   static std::unique_ptr<TempDir> dir;  // lives until the test binary exits
   static const std::filesystem::path made = []() -> std::filesystem::path {
     if (python_with_ezdxf().empty()) return {};
     dir = std::make_unique<TempDir>();
-    const std::string cmd = "\"" + python_with_ezdxf() + "\" \"" + cad_test_data("make_drawings.py").string() +
-                            "\" \"" + dir->path().string() + "\"";
+    const std::string cmd = "\"" + python_with_ezdxf() + "\" \"" +
+                            cad_test_data("make_drawings.py").string() + "\" \"" + dir->path().string() +
+                            "\"";
     if (std::system(cmd.c_str()) != 0) {
       std::cerr << "make_drawings.py failed: " << cmd << "\n";
       return {};
