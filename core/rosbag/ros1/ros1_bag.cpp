@@ -43,6 +43,8 @@ const std::map<std::string, std::string>& known_md5s() {
 class Ros1Bag final : public BagReader {
  public:
   explicit Ros1Bag(const fs::path& path) : path_(path.string()) {
+    std::error_code ec;
+    file_size_ = fs::file_size(path, ec);
     try {
       bag_.open(path_, ::rosbag::bagmode::Read);
       std::map<std::string, BagTopic> topics;
@@ -77,18 +79,27 @@ class Ros1Bag final : public BagReader {
     try {
       ::rosbag::View view(bag_, ::rosbag::TopicQuery(std::vector<std::string>(topics.begin(), topics.end())));
       for (const ::rosbag::MessageInstance& m : view) {
+        // rosbag_storage copies a record's stated length without checking it against its chunk:
+        // a length beyond the file is a corrupt bag, not a read (smaller lies it cannot see).
+        if (m.size() > file_size_)
+          throw Error("corrupt bag: a message of " + std::to_string(m.size()) + " bytes on " + m.getTopic() +
+                          " in a file of " + std::to_string(file_size_),
+                      {path_});
         buffer.resize(m.size());
         ros::serialization::OStream out(buffer.data(), static_cast<std::uint32_t>(buffer.size()));
         m.write(out);
         fn(BagMessage{m.getTopic(), m.getDataType(), m.getTime().toSec(), buffer});
       }
-    } catch (const ::rosbag::BagException& e) {
+    } catch (const Error&) {
+      throw;                             // the importer's, already located
+    } catch (const std::exception& e) {  // rosbag_storage's, roslz4's, bz2's
       throw Error(std::string("cannot read the ROS 1 bag: ") + e.what(), {path_});
     }
   }
 
  private:
   std::string path_;
+  std::uintmax_t file_size_ = 0;
   ::rosbag::Bag bag_;
   std::vector<BagTopic> topics_;
   std::map<std::string, std::string> mismatched_;  // topic -> its MD5

@@ -66,22 +66,17 @@ class Ros2Bag final : public BagReader {
  public:
   explicit Ros2Bag(const fs::path& path) : files_(storage_files(path)) {
     std::map<std::string, BagTopic> topics;
-    for (const fs::path& f : files_) {
-      Db db = open(f);
-      Statement s = prepare(db, f,
-                            "SELECT t.name, t.type, t.serialization_format, "
-                            "(SELECT COUNT(*) FROM messages m WHERE m.topic_id = t.id) FROM topics t");
-      int rc = 0;
-      while ((rc = sqlite3_step(s.get())) == SQLITE_ROW) {
-        BagTopic& t = topics[column_text(s.get(), 0)];
-        t.name = column_text(s.get(), 0);
-        t.type = normalize_type(column_text(s.get(), 1));
-        t.message_count += static_cast<std::uint64_t>(sqlite3_column_int64(s.get(), 3));
-        const std::string serialization = column_text(s.get(), 2);
-        if (serialization != "cdr") non_cdr_[t.name] = serialization;
-      }
-      check_done(db, f, rc);
-    }
+    each_row(
+        "SELECT t.name, t.type, t.serialization_format, "
+        "(SELECT COUNT(*) FROM messages m WHERE m.topic_id = t.id) FROM topics t",
+        [&](sqlite3_stmt* row) {
+          BagTopic& t = topics[column_text(row, 0)];
+          t.name = column_text(row, 0);
+          t.type = normalize_type(column_text(row, 1));
+          t.message_count += static_cast<std::uint64_t>(sqlite3_column_int64(row, 3));
+          const std::string serialization = column_text(row, 2);
+          if (serialization != "cdr") non_cdr_[t.name] = serialization;
+        });
     for (auto& [name, topic] : topics) topics_.push_back(topic);
   }
 
@@ -94,26 +89,30 @@ class Ros2Bag final : public BagReader {
         throw Error("topic " + t + " is serialized as \"" + bad->second + "\", not cdr",
                     {files_.front().string()});
     }
-    for (const fs::path& f : files_) {
-      Db db = open(f);
-      Statement s = prepare(db, f,
-                            "SELECT t.name, t.type, m.timestamp, m.data FROM messages m "
-                            "JOIN topics t ON m.topic_id = t.id ORDER BY m.timestamp, m.id");
-      int rc = 0;
-      while ((rc = sqlite3_step(s.get())) == SQLITE_ROW) {
-        const std::string name = column_text(s.get(), 0);
-        if (!topics.contains(name)) continue;
-        const std::string type = normalize_type(column_text(s.get(), 1));
-        const auto* bytes = static_cast<const std::uint8_t*>(sqlite3_column_blob(s.get(), 3));
-        const auto size = static_cast<std::size_t>(sqlite3_column_bytes(s.get(), 3));
-        fn(BagMessage{
-            name, type, static_cast<double>(sqlite3_column_int64(s.get(), 2)) * 1e-9, {bytes, size}});
-      }
-      check_done(db, f, rc);
-    }
+    each_row(
+        "SELECT t.name, t.type, m.timestamp, m.data FROM messages m "
+        "JOIN topics t ON m.topic_id = t.id ORDER BY m.timestamp, m.id",
+        [&](sqlite3_stmt* row) {
+          const std::string name = column_text(row, 0);
+          if (!topics.contains(name)) return;
+          const std::string type = normalize_type(column_text(row, 1));
+          const auto* bytes = static_cast<const std::uint8_t*>(sqlite3_column_blob(row, 3));
+          const auto size = static_cast<std::size_t>(sqlite3_column_bytes(row, 3));
+          fn(BagMessage{name, type, static_cast<double>(sqlite3_column_int64(row, 2)) * 1e-9, {bytes, size}});
+        });
   }
 
  private:
+  // Runs `sql` on every .db3 file of the bag and calls `fn` for each row.
+  void each_row(const char* sql, const std::function<void(sqlite3_stmt*)>& fn) const {
+    for (const fs::path& f : files_) {
+      Db db = open(f);
+      Statement s = prepare(db, f, sql);
+      int rc = 0;
+      while ((rc = sqlite3_step(s.get())) == SQLITE_ROW) fn(s.get());
+      check_done(db, f, rc);
+    }
+  }
   static Db open(const fs::path& f) {
     sqlite3* raw = nullptr;
     const int rc = sqlite3_open_v2(f.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr);
