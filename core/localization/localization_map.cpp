@@ -67,12 +67,17 @@ BearingMasks bearing_masks_from(const VisibilityMap& visibility, size_t num_clas
   return masks;
 }
 
-LocalizerVisibility load_localizer_visibility(const SemanticMap& map, size_t level,
-                                              const SemanticSection& config,
-                                              const std::filesystem::path& file, int threads) {
+VisibilityConfig localizer_visibility_config(const SemanticSection& config, int threads) {
   VisibilityConfig vc;
   vc.bins = config.visibility_bins * config.rays_per_bin;
   vc.threads = std::max(1, threads);
+  return vc;
+}
+
+LocalizerVisibility load_localizer_visibility(const SemanticMap& map, size_t level,
+                                              const SemanticSection& config,
+                                              const std::filesystem::path& file, int threads) {
+  const VisibilityConfig vc = localizer_visibility_config(config, threads);
   const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : ".";
   const bool writable = ::access(folder.c_str(), W_OK) == 0;
   CachedVisibility cached = load_or_build_visibility(map, vc, file, writable);

@@ -7,6 +7,7 @@
 #include "core/localization/bearing_masks.hpp"
 #include "core/localization/localizer_config.hpp"
 #include "core/map/semantic_map.hpp"
+#include "core/visibility/visibility_map.hpp"
 
 namespace floorcue {
 
@@ -33,6 +34,9 @@ struct LocalizerVisibility {
   bool from_cache = false;
   std::string rebuilt_because;  // why the cache was not used ("" when it was)
 };
+// The visibility map the localizer's semantic model reads (`rays_per_bin` rays per bin, so
+// visibility_bins * rays_per_bin fine bins): the one in its cache file, which the editor reuses.
+[[nodiscard]] VisibilityConfig localizer_visibility_config(const SemanticSection& config, int threads);
 [[nodiscard]] LocalizerVisibility load_localizer_visibility(const SemanticMap& map, size_t level,
                                                             const SemanticSection& config,
                                                             const std::filesystem::path& file, int threads);
