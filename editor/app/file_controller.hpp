@@ -56,7 +56,7 @@ class FileController final : public QObject {
   // A map that was imported (MAPhisto) or made here: installed as unsaved, untitled.
   void adopt(SemanticMap map);
 
- signals:
+ Q_SIGNALS:
   void documentChanged(MapDocument* document);
   void statusMessage(const QString& text);
 

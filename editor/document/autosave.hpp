@@ -56,7 +56,7 @@ class Autosave final : public QObject {
   [[nodiscard]] static std::vector<RecoveryCandidate> untitled_recoveries();
   static void remove(const RecoveryCandidate& candidate);
 
- signals:
+ Q_SIGNALS:
   void failed(const QString& message);
 
  private:

@@ -37,7 +37,7 @@ class LintRunner final : public QObject {
   // Lints now instead of after the delay.
   void run_now();
 
- signals:
+ Q_SIGNALS:
   void started();
   void reportReady(const floorcue::LintReport& report);
   void configProblem(const QString& message);

@@ -69,7 +69,7 @@ class MapDocument : public QObject {
   [[nodiscard]] int selected_room() const { return selected_room_; }  // -1 = none
   void set_selected_room(int id);
 
- signals:
+ Q_SIGNALS:
   void objectAdded(int level, int id);
   void objectRemoved(int level, int id);
   void objectChanged(int level, int id);

@@ -65,7 +65,7 @@ class AbstractTool : public QObject {
   // Escape: abandons the gesture in progress. Returns false when there was none.
   virtual bool cancel() = 0;
 
- signals:
+ Q_SIGNALS:
   void statusMessage(const QString& text);
 
  protected:

@@ -24,7 +24,7 @@ class ToolManager final : public QObject {
   // The document, scene and view the tools work on (all null: no document open).
   void set_context(MapDocument* document, MapScene* scene, MapView* view);
 
- signals:
+ Q_SIGNALS:
   void activeToolChanged(AbstractTool* tool);
   void statusMessage(const QString& text);
 

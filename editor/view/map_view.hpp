@@ -29,7 +29,7 @@ class MapView final : public QGraphicsView {
   // Scrolls so that this world rectangle is visible (zooming out if it does not fit).
   void frame(const Rect& world);
 
- signals:
+ Q_SIGNALS:
   void cursorMoved(const Point2& world);
   void cursorLeft();
   void zoomChanged(double pixels_per_metre);

@@ -28,7 +28,7 @@ class ClassPalette final : public QWidget {
   void set_current_class(const std::string& class_name);
   void set_all_visible(bool visible);
 
- signals:
+ Q_SIGNALS:
   void currentClassChanged(const std::string& class_name);
 
  private:

@@ -26,7 +26,7 @@ class LintPanel final : public QWidget {
   // Selects and frames what finding `row` is about (what a click does).
   void activate(int row);
 
- signals:
+ Q_SIGNALS:
   void frameRequested(const floorcue::Rect& world);
 
  private:

@@ -26,7 +26,7 @@ class ObjectList final : public QWidget {
   void set_filter_text(const QString& text);
   [[nodiscard]] int row_count() const;
 
- signals:
+ Q_SIGNALS:
   void frameRequested(const Rect& world);
 
  private:

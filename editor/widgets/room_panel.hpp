@@ -26,7 +26,7 @@ class RoomPanel final : public QWidget {
   // Automatic segmentation needs core/map/room_segmentation; the button is off without it.
   void set_segmentation_available(bool available);
 
- public slots:
+ public Q_SLOTS:
   void edit_categories();
 
  private:

@@ -39,7 +39,7 @@ class TestEditSession : public QObject {
   }
   const Object* object(int id) const { return doc()->level().find_object(id); }
 
- private slots:
+ private Q_SLOTS:
   void init() {
     QStandardPaths::setTestModeEnabled(true);
     dir_ = std::make_unique<QTemporaryDir>();

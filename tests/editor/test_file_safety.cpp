@@ -50,7 +50,7 @@ class TestFileSafety : public QObject {
     return window;
   }
 
- private slots:
+ private Q_SLOTS:
   void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
 
   void init() {
