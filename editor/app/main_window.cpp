@@ -7,6 +7,7 @@
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QLabel>
+#include <QPushButton>
 #include <QStatusBar>
 #include <QUndoGroup>
 #include <QUndoView>
@@ -15,6 +16,8 @@
 #include "editor/app/user_prompts.hpp"
 #include "editor/document/lint_runner.hpp"
 #include "editor/document/map_document.hpp"
+#include "editor/document/visibility_runner.hpp"
+#include "editor/tools/see_from_here_tool.hpp"
 #include "editor/tools/tool_manager.hpp"
 #include "editor/view/map_scene.hpp"
 #include "editor/view/map_view.hpp"
@@ -22,6 +25,7 @@
 #include "editor/widgets/lint_panel.hpp"
 #include "editor/widgets/object_list.hpp"
 #include "editor/widgets/room_panel.hpp"
+#include "editor/widgets/visibility_panel.hpp"
 
 namespace floorcue::editor {
 
@@ -31,6 +35,7 @@ MainWindow::MainWindow(QWidget* parent)
       files_(new FileController(this, prompts_.get(), this)),
       tools_(new ToolManager(this)),
       lint_(new LintRunner(this)),
+      visibility_(new VisibilityRunner(this)),
       view_(new MapView(this)),
       undo_group_(new QUndoGroup(this)) {
   setObjectName("mainWindow");
@@ -48,6 +53,7 @@ MainWindow::MainWindow(QWidget* parent)
           [this](const std::string& name) { tools_->settings().current_class = name; });
   connect(object_list_, &ObjectList::frameRequested, view_, &MapView::frame);
   connect(lint_panel_, &LintPanel::frameRequested, view_, &MapView::frame);
+  connect_visibility();
   room_panel_->set_segmentation_available(true);
   on_document_changed(nullptr);
   resize(1280, 820);
@@ -81,6 +87,7 @@ void MainWindow::create_docks() {
   room_panel_ = new RoomPanel(this);
   object_list_ = new ObjectList(this);
   lint_panel_ = new LintPanel(lint_, this);
+  visibility_panel_ = new VisibilityPanel(visibility_, this);
   history_ = new QUndoView(undo_group_, this);
   history_->setObjectName("undoHistory");
   history_->setEmptyLabel(tr("<opened>"));
@@ -89,10 +96,27 @@ void MainWindow::create_docks() {
   QDockWidget* objects = dock(tr("Objects"), "objectsDock", object_list_, Qt::RightDockWidgetArea);
   QDockWidget* history = dock(tr("History"), "historyDock", history_, Qt::LeftDockWidgetArea);
   dock(tr("Lint"), "lintDock", lint_panel_, Qt::BottomDockWidgetArea);
+  QDockWidget* visibility =
+      dock(tr("Visibility"), "visibilityDock", visibility_panel_, Qt::RightDockWidgetArea);
   tabifyDockWidget(rooms, objects);
+  tabifyDockWidget(objects, visibility);
   rooms->raise();
   resizeDocks({rooms}, {300}, Qt::Horizontal);
   (void)history;
+}
+
+void MainWindow::connect_visibility() {
+  AbstractTool* select = tools_->tools().front();
+  for (AbstractTool* tool : tools_->tools()) {
+    auto* see = qobject_cast<SeeFromHereTool*>(tool);
+    if (see == nullptr) continue;
+    connect(see, &SeeFromHereTool::pointPicked, visibility_panel_, &VisibilityPanel::show_from);
+    QPushButton* button = visibility_panel_->see_from_here_button();
+    connect(button, &QPushButton::clicked, this,
+            [this, see, select](bool on) { tools_->set_active(on ? see : select); });
+    connect(tools_, &ToolManager::activeToolChanged, button,
+            [button, see](AbstractTool* active) { button->setChecked(active == see); });
+  }
 }
 
 void MainWindow::create_status_bar() {
@@ -144,6 +168,8 @@ void MainWindow::on_document_changed(MapDocument* document) {
   object_list_->set_document(document);
   lint_panel_->set_document(document);
   lint_->set_document(document);
+  visibility_panel_->set_document(document, scene_.get());
+  visibility_->set_document(document);
   tools_->settings().current_class = palette_->current_class();
   if (document != nullptr) tools_->set_context(document, scene_.get(), view_);
   level_combo_->clear();
@@ -158,15 +184,25 @@ void MainWindow::on_document_changed(MapDocument* document) {
   update_actions();
 }
 
-bool MainWindow::wait_for_lint(int timeout_ms) {
+namespace {
+
+// Runs the event loop until `idle` says so or `timeout_ms` passed; returns idle().
+template <typename Runner>
+bool wait_until_idle(const Runner& runner, int timeout_ms) {
   QElapsedTimer clock;
   clock.start();
-  while (!lint_->idle() && clock.elapsed() < timeout_ms) {
+  while (!runner.idle() && clock.elapsed() < timeout_ms) {
     QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
   }
   QCoreApplication::processEvents();
-  return lint_->idle();
+  return runner.idle();
 }
+
+}  // namespace
+
+bool MainWindow::wait_for_lint(int timeout_ms) { return wait_until_idle(*lint_, timeout_ms); }
+
+bool MainWindow::wait_for_visibility(int timeout_ms) { return wait_until_idle(*visibility_, timeout_ms); }
 
 void MainWindow::update_title() {
   const MapDocument* doc = document();

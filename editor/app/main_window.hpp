@@ -28,6 +28,8 @@ class ObjectList;
 class RoomPanel;
 class ToolManager;
 class UserPrompts;
+class VisibilityPanel;
+class VisibilityRunner;
 
 // The editor window: the map view in the middle, the class palette, rooms, objects and undo
 // history in docks, the tools in a toolbar. It wires widgets to the current document; the
@@ -49,8 +51,12 @@ class MainWindow final : public QMainWindow {
   [[nodiscard]] ObjectList* object_list() const { return object_list_; }
   [[nodiscard]] LintRunner* lint_runner() const { return lint_; }
   [[nodiscard]] LintPanel* lint_panel() const { return lint_panel_; }
+  [[nodiscard]] VisibilityRunner* visibility_runner() const { return visibility_; }
+  [[nodiscard]] VisibilityPanel* visibility_panel() const { return visibility_panel_; }
   // Runs the event loop until the lint of the current map is done (or `timeout_ms` passed).
   bool wait_for_lint(int timeout_ms);
+  // The same for the visibility map of the current level.
+  bool wait_for_visibility(int timeout_ms);
   // Replaces how the window asks the user things (tests answer with a script).
   void set_prompts(std::unique_ptr<UserPrompts> prompts);
 
@@ -76,6 +82,7 @@ class MainWindow final : public QMainWindow {
   void create_view_menu();
   void create_tool_bar();
   void create_status_bar();
+  void connect_visibility();
   void rebuild_recent_menu();
   void on_document_changed(MapDocument* document);
   void update_title();
@@ -88,12 +95,14 @@ class MainWindow final : public QMainWindow {
   FileController* files_;
   ToolManager* tools_;
   LintRunner* lint_;
+  VisibilityRunner* visibility_;
   MapView* view_;
   std::unique_ptr<MapScene> scene_;
   ClassPalette* palette_ = nullptr;
   RoomPanel* room_panel_ = nullptr;
   ObjectList* object_list_ = nullptr;
   LintPanel* lint_panel_ = nullptr;
+  VisibilityPanel* visibility_panel_ = nullptr;
   QUndoView* history_ = nullptr;
   QUndoGroup* undo_group_ = nullptr;
   QMenu* recent_menu_ = nullptr;

@@ -2,13 +2,14 @@
 
 #include "editor/tools/draw_object_tool.hpp"
 #include "editor/tools/room_tool.hpp"
+#include "editor/tools/see_from_here_tool.hpp"
 #include "editor/tools/select_tool.hpp"
 #include "editor/view/map_view.hpp"
 
 namespace floorcue::editor {
 
 ToolManager::ToolManager(QObject* parent) : QObject(parent) {
-  tools_ = {new SelectTool(this), new DrawObjectTool(this), new RoomTool(this)};
+  tools_ = {new SelectTool(this), new DrawObjectTool(this), new RoomTool(this), new SeeFromHereTool(this)};
   for (AbstractTool* tool : tools_)
     connect(tool, &AbstractTool::statusMessage, this, &ToolManager::statusMessage);
   active_ = tools_.front();

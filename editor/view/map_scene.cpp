@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <QGraphicsItemGroup>
+#include <QGraphicsLineItem>
 #include <QGraphicsPixmapItem>
 #include <QPen>
 
@@ -54,6 +56,8 @@ void MapScene::rebuild() {
   labels_.clear();
   handles_.clear();
   floor_plan_ = nullptr;
+  visibility_ = nullptr;
+  rays_ = nullptr;
   const OccupancyGrid& grid = document_->level().floor_plan.grid;
   if (!grid.empty()) {
     floor_plan_ = addPixmap(QPixmap::fromImage(floor_plan_image(grid)));
@@ -208,6 +212,42 @@ void MapScene::set_draft_rect(const QRectF& scene_rect, const QColor& color) {
   fill.setAlpha(60);
   draft_->setBrush(fill);
   draft_->setRect(scene_rect.normalized());
+}
+
+void MapScene::set_visibility_overlay(const QImage& image) {
+  delete visibility_;
+  visibility_ = nullptr;
+  const OccupancyGrid& grid = document_->level().floor_plan.grid;
+  if (image.isNull() || grid.empty()) return;
+  visibility_ = addPixmap(QPixmap::fromImage(image));
+  visibility_->setTransformationMode(Qt::FastTransformation);
+  visibility_->setTransform(QTransform::fromScale(grid.resolution_m_per_px(), grid.resolution_m_per_px()));
+  visibility_->setPos(to_scene(grid.corner(0, 0)));
+  visibility_->setZValue(z::kRooms + 0.5);  // over the room tints, under the objects
+}
+
+QImage MapScene::visibility_overlay() const {
+  return visibility_ == nullptr ? QImage() : visibility_->pixmap().toImage();
+}
+
+void MapScene::set_rays(const std::vector<SceneRay>& rays) {
+  delete rays_;
+  rays_ = nullptr;
+  if (rays.empty()) return;
+  rays_ = new QGraphicsItemGroup;
+  for (const SceneRay& r : rays) {
+    QPen pen(r.color, 1.5);
+    pen.setCosmetic(true);
+    auto* line = new QGraphicsLineItem(r.line);
+    line->setPen(pen);
+    rays_->addToGroup(line);
+  }
+  rays_->setZValue(z::kLabels + 0.5);
+  addItem(rays_);
+}
+
+int MapScene::ray_count() const {
+  return rays_ == nullptr ? 0 : static_cast<int>(rays_->childItems().size());
 }
 
 void MapScene::set_handles(const std::vector<QPointF>& scene_points) {

@@ -8,7 +8,9 @@
 #include <QGraphicsScene>
 
 #include "core/map/geometry.hpp"
+#include "editor/view/visibility_overlay.hpp"
 
+class QGraphicsItemGroup;
 class QGraphicsPixmapItem;
 class QGraphicsRectItem;
 
@@ -53,8 +55,14 @@ class MapScene final : public QGraphicsScene {
   void set_draft_rect(const QRectF& scene_rect, const QColor& color);
   // Handles at these scene points (empty: none).
   void set_handles(const std::vector<QPointF>& scene_points);
+  // The visibility heat map over the floor plan, one image pixel per grid cell (a null image
+  // hides it), and the rays of "see from here" (empty: none). Both go when the level changes.
+  void set_visibility_overlay(const QImage& image);
+  [[nodiscard]] QImage visibility_overlay() const;  // null when hidden
+  void set_rays(const std::vector<SceneRay>& rays);
+  [[nodiscard]] int ray_count() const;
 
- signals:
+ Q_SIGNALS:
   void classVisibilityChanged();
 
  private:
@@ -68,6 +76,8 @@ class MapScene final : public QGraphicsScene {
   MapDocument* document_;
   QGraphicsPixmapItem* floor_plan_ = nullptr;
   QGraphicsRectItem* draft_ = nullptr;
+  QGraphicsPixmapItem* visibility_ = nullptr;
+  QGraphicsItemGroup* rays_ = nullptr;
   std::map<int, ObjectItem*> objects_;
   std::map<int, RoomItem*> rooms_;
   std::map<int, RoomLabel*> labels_;
