@@ -128,6 +128,9 @@ void run_one(const Shared& s, EvaluatedRun& r) {
                       uses_rooms(r.method) ? &s.rooms[r.log] : nullptr);
   ReplayOptions ro;
   ro.tum_path = r.tum;
+  ro.on_progress = s.options.on_replay_progress;
+  ro.on_particles = s.options.on_particles;
+  ro.particles_every_s = s.options.particles_every_s;
   const ReplaySummary summary = replay_log(reader, localizer, ro);
   r.wall_s = summary.wall_s;
   r.estimate = read_tum(r.tum);

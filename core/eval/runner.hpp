@@ -9,6 +9,7 @@
 #include "core/eval/log_truth.hpp"
 #include "core/eval/metrics.hpp"
 #include "core/localization/localizer_config.hpp"
+#include "core/localization/particle_set.hpp"
 #include "core/log/tum_trajectory.hpp"
 #include "core/map/semantic_map.hpp"
 
@@ -30,6 +31,12 @@ struct EvaluationOptions {
   std::filesystem::path visibility_file;  // visibility cache; "" = beside the map
   std::function<void(size_t done, size_t total)> on_progress;  // from worker threads, serialized
   std::function<void(const std::string& note)> on_note;        // what a user should know (stderr)
+  // Per run, from its worker thread: replay progress and particle snapshots every
+  // `particles_every_s` of log time (ReplayOptions). An exception thrown from either stops the
+  // evaluation and propagates out of run_evaluation (the editor's Cancel).
+  std::function<void(double fraction, double t_s)> on_replay_progress;
+  std::function<void(double t_s, const ParticleSet& particles)> on_particles;
+  double particles_every_s = 1.0;
 };
 
 struct EvaluatedLog {

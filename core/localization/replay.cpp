@@ -54,7 +54,8 @@ ReplaySummary replay_log(LogReader& reader, Localizer& localizer, const ReplayOp
   std::optional<TumWriter> tum;
   if (options.tum_path) tum.emplace(*options.tum_path);
   std::optional<AtomicStream> particles;
-  if (options.particles_path) particles.emplace(*options.particles_path, options.particles_path->extension() == ".gz");
+  if (options.particles_path)
+    particles.emplace(*options.particles_path, options.particles_path->extension() == ".gz");
   std::optional<double> last_snapshot_s;
 
   localizer.on_update = [&](const FilterUpdate& u) {
@@ -62,8 +63,10 @@ ReplaySummary replay_log(LogReader& reader, Localizer& localizer, const ReplayOp
       tum->write(u.t_s, localizer.estimate().pose);
       ++summary.estimates_written;
     }
-    if (particles && (!last_snapshot_s || u.t_s - *last_snapshot_s >= options.particles_every_s)) {
-      particles->write(particles_json_line(u.t_s, localizer.particles()) + "\n");
+    const bool snapshots = particles || options.on_particles;
+    if (snapshots && (!last_snapshot_s || u.t_s - *last_snapshot_s >= options.particles_every_s)) {
+      if (particles) particles->write(particles_json_line(u.t_s, localizer.particles()) + "\n");
+      if (options.on_particles) options.on_particles(u.t_s, localizer.particles());
       last_snapshot_s = u.t_s;
       ++summary.particle_snapshots;
     }

@@ -13,6 +13,8 @@ struct ReplayOptions {
   std::optional<std::filesystem::path> tum_path;        // estimate after every correction
   std::optional<std::filesystem::path> particles_path;  // particle snapshots (JSON Lines)
   double particles_every_s = 1.0;                       // log time between snapshots
+  // Also (or instead) hands each snapshot to this, e.g. to animate the particles.
+  std::function<void(double t_s, const ParticleSet& particles)> on_particles;
   // Called now and then with the fraction of the log read and the log time.
   std::function<void(double fraction, double t_s)> on_progress;
 };
