@@ -24,6 +24,7 @@
 #include "editor/widgets/class_palette.hpp"
 #include "editor/widgets/lint_panel.hpp"
 #include "editor/widgets/object_list.hpp"
+#include "editor/widgets/preview_panel.hpp"
 #include "editor/widgets/room_panel.hpp"
 #include "editor/widgets/visibility_panel.hpp"
 
@@ -88,6 +89,7 @@ void MainWindow::create_docks() {
   object_list_ = new ObjectList(this);
   lint_panel_ = new LintPanel(lint_, this);
   visibility_panel_ = new VisibilityPanel(visibility_, this);
+  preview_panel_ = new PreviewPanel(this);
   history_ = new QUndoView(undo_group_, this);
   history_->setObjectName("undoHistory");
   history_->setEmptyLabel(tr("<opened>"));
@@ -95,7 +97,11 @@ void MainWindow::create_docks() {
   QDockWidget* rooms = dock(tr("Rooms"), "roomsDock", room_panel_, Qt::RightDockWidgetArea);
   QDockWidget* objects = dock(tr("Objects"), "objectsDock", object_list_, Qt::RightDockWidgetArea);
   QDockWidget* history = dock(tr("History"), "historyDock", history_, Qt::LeftDockWidgetArea);
-  dock(tr("Lint"), "lintDock", lint_panel_, Qt::BottomDockWidgetArea);
+  QDockWidget* lint = dock(tr("Lint"), "lintDock", lint_panel_, Qt::BottomDockWidgetArea);
+  QDockWidget* preview =
+      dock(tr("Localization preview"), "previewDock", preview_panel_, Qt::BottomDockWidgetArea);
+  tabifyDockWidget(lint, preview);
+  lint->raise();
   QDockWidget* visibility =
       dock(tr("Visibility"), "visibilityDock", visibility_panel_, Qt::RightDockWidgetArea);
   tabifyDockWidget(rooms, objects);
@@ -170,6 +176,7 @@ void MainWindow::on_document_changed(MapDocument* document) {
   lint_->set_document(document);
   visibility_panel_->set_document(document, scene_.get());
   visibility_->set_document(document);
+  preview_panel_->set_document(document, scene_.get());
   tools_->settings().current_class = palette_->current_class();
   if (document != nullptr) tools_->set_context(document, scene_.get(), view_);
   level_combo_->clear();

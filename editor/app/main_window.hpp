@@ -28,6 +28,7 @@ class ObjectList;
 class RoomPanel;
 class ToolManager;
 class UserPrompts;
+class PreviewPanel;
 class VisibilityPanel;
 class VisibilityRunner;
 
@@ -53,6 +54,7 @@ class MainWindow final : public QMainWindow {
   [[nodiscard]] LintPanel* lint_panel() const { return lint_panel_; }
   [[nodiscard]] VisibilityRunner* visibility_runner() const { return visibility_; }
   [[nodiscard]] VisibilityPanel* visibility_panel() const { return visibility_panel_; }
+  [[nodiscard]] PreviewPanel* preview_panel() const { return preview_panel_; }
   // Runs the event loop until the lint of the current map is done (or `timeout_ms` passed).
   bool wait_for_lint(int timeout_ms);
   // The same for the visibility map of the current level.
@@ -103,6 +105,7 @@ class MainWindow final : public QMainWindow {
   ObjectList* object_list_ = nullptr;
   LintPanel* lint_panel_ = nullptr;
   VisibilityPanel* visibility_panel_ = nullptr;
+  PreviewPanel* preview_panel_ = nullptr;
   QUndoView* history_ = nullptr;
   QUndoGroup* undo_group_ = nullptr;
   QMenu* recent_menu_ = nullptr;

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 
+#include <QGraphicsEllipseItem>
 #include <QGraphicsItemGroup>
 #include <QGraphicsLineItem>
+#include <QGraphicsPathItem>
 #include <QGraphicsPixmapItem>
+#include <QPainterPath>
 #include <QPen>
 
 #include "core/map/lidar_obstacles.hpp"
@@ -58,6 +61,8 @@ void MapScene::rebuild() {
   floor_plan_ = nullptr;
   visibility_ = nullptr;
   rays_ = nullptr;
+  preview_ = nullptr;
+  preview_particles_ = 0;
   const OccupancyGrid& grid = document_->level().floor_plan.grid;
   if (!grid.empty()) {
     floor_plan_ = addPixmap(QPixmap::fromImage(floor_plan_image(grid)));
@@ -248,6 +253,43 @@ void MapScene::set_rays(const std::vector<SceneRay>& rays) {
 
 int MapScene::ray_count() const {
   return rays_ == nullptr ? 0 : static_cast<int>(rays_->childItems().size());
+}
+
+void MapScene::set_preview(const QVector<QPointF>& particles_world, const QPolygonF& estimate_world,
+                           const QPolygonF& truth_world) {
+  delete preview_;
+  preview_ = nullptr;
+  preview_particles_ = static_cast<int>(particles_world.size());
+  if (particles_world.isEmpty() && estimate_world.isEmpty() && truth_world.isEmpty()) return;
+  preview_ = new QGraphicsItemGroup;
+  const auto path = [this](const QPolygonF& world, const QColor& color) {
+    QPainterPath p;
+    for (int i = 0; i < world.size(); ++i) {
+      const QPointF s = to_scene(Point2(world[i].x(), world[i].y()));
+      if (i == 0) {
+        p.moveTo(s);
+      } else {
+        p.lineTo(s);
+      }
+    }
+    QPen pen(color, 2.0);
+    pen.setCosmetic(true);
+    auto* item = new QGraphicsPathItem(p);
+    item->setPen(pen);
+    preview_->addToGroup(item);
+  };
+  path(truth_world, QColor(30, 160, 40));     // ground truth: green
+  path(estimate_world, QColor(220, 40, 40));  // estimate: red
+  const double r = 0.04;
+  for (const QPointF& w : particles_world) {
+    auto* dot = new QGraphicsEllipseItem(
+        QRectF(to_scene(Point2(w.x(), w.y())) - QPointF(r, r), QSizeF(2 * r, 2 * r)));
+    dot->setPen(Qt::NoPen);
+    dot->setBrush(QColor(40, 90, 230, 160));
+    preview_->addToGroup(dot);
+  }
+  preview_->setZValue(z::kLabels + 0.6);
+  addItem(preview_);
 }
 
 void MapScene::set_handles(const std::vector<QPointF>& scene_points) {

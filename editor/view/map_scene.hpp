@@ -6,6 +6,8 @@
 #include <vector>
 
 #include <QGraphicsScene>
+#include <QPolygonF>
+#include <QVector>
 
 #include "core/map/geometry.hpp"
 #include "editor/view/visibility_overlay.hpp"
@@ -61,6 +63,11 @@ class MapScene final : public QGraphicsScene {
   [[nodiscard]] QImage visibility_overlay() const;  // null when hidden
   void set_rays(const std::vector<SceneRay>& rays);
   [[nodiscard]] int ray_count() const;
+  // The localization preview: a particle sample, the estimated and the true path (world
+  // metres; empty: nothing).
+  void set_preview(const QVector<QPointF>& particles_world, const QPolygonF& estimate_world,
+                   const QPolygonF& truth_world);
+  [[nodiscard]] int preview_particle_count() const { return preview_particles_; }
 
  Q_SIGNALS:
   void classVisibilityChanged();
@@ -78,6 +85,8 @@ class MapScene final : public QGraphicsScene {
   QGraphicsRectItem* draft_ = nullptr;
   QGraphicsPixmapItem* visibility_ = nullptr;
   QGraphicsItemGroup* rays_ = nullptr;
+  QGraphicsItemGroup* preview_ = nullptr;
+  int preview_particles_ = 0;
   std::map<int, ObjectItem*> objects_;
   std::map<int, RoomItem*> rooms_;
   std::map<int, RoomLabel*> labels_;
