@@ -91,6 +91,7 @@ class MainWindow final : public QMainWindow {
   void update_actions();
   void show_cursor(const Point2& world);
   void new_from_floor_plan();
+  void new_from_cad();
   void open_dialog();
 
   std::unique_ptr<UserPrompts> prompts_;

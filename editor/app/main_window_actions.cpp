@@ -11,6 +11,7 @@
 #include <QToolBar>
 #include <QUndoGroup>
 
+#include "core/cad/cad_reader.hpp"
 #include "core/map/room_segmentation.hpp"
 #include "editor/app/file_controller.hpp"
 #include "editor/app/main_window.hpp"
@@ -23,6 +24,7 @@
 #include "editor/tools/tool_manager.hpp"
 #include "editor/view/map_scene.hpp"
 #include "editor/view/map_view.hpp"
+#include "editor/widgets/cad_import_dialog.hpp"
 #include "editor/widgets/class_palette.hpp"
 #include "editor/widgets/new_map_dialog.hpp"
 #include "editor/widgets/room_panel.hpp"
@@ -50,6 +52,10 @@ void MainWindow::create_file_menu() {
   QMenu* menu = menuBar()->addMenu(tr("&File"));
   named(menu->addAction(tr("&New from floor plan\u2026"), this, &MainWindow::new_from_floor_plan),
         "actionNew", {QKeySequence::New});
+  QAction* from_cad =
+      named(menu->addAction(tr("New from &CAD drawing\u2026"), this, &MainWindow::new_from_cad),
+            "actionNewFromCad");
+  from_cad->setVisible(cad_support_available());  // floorcue built without GDAL reads no drawings
   named(menu->addAction(tr("&Open\u2026"), this, &MainWindow::open_dialog), "actionOpen",
         {QKeySequence::Open});
   recent_menu_ = menu->addMenu(tr("Open &recent"));
@@ -183,6 +189,11 @@ void MainWindow::open_dialog() {
 void MainWindow::new_from_floor_plan() {
   NewMapDialog dialog(this);
   if (dialog.exec() == QDialog::Accepted) files_->new_from_floor_plan(dialog.request());
+}
+
+void MainWindow::new_from_cad() {
+  CadImportDialog dialog(this);
+  if (dialog.exec() == QDialog::Accepted && dialog.created_map()) files_->open(*dialog.created_map());
 }
 
 void MainWindow::delete_selection() {
