@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include <QApplication>
@@ -95,6 +96,23 @@ inline void show_window(MainWindow& window) {
   QVERIFY(QTest::qWaitForWindowActive(&window));
   window.view()->fit_to_window();
   window.view()->setFocus();
+}
+
+// A main window that answers its questions from a script (`prompts` is set to it) with `map`
+// open; nullptr when the map cannot be opened.
+inline std::unique_ptr<MainWindow> open_window(const std::filesystem::path& map, ScriptedPrompts*& prompts) {
+  auto window = std::make_unique<MainWindow>();
+  auto scripted = std::make_unique<ScriptedPrompts>();
+  prompts = scripted.get();
+  window->set_prompts(std::move(scripted));
+  if (!window->open_map(map)) return nullptr;
+  return window;
+}
+
+// Closes the window, discarding unsaved changes.
+inline void discard_window(std::unique_ptr<MainWindow>& window, ScriptedPrompts* prompts) {
+  if (prompts != nullptr) prompts->save_choice = UserPrompts::SaveChoice::kDiscard;
+  window.reset();
 }
 
 // Viewport pixel showing world point `p`.

@@ -84,18 +84,12 @@ class TestPreview : public QObject {
                     fs::path(dir_->path().toStdString()) / f);
     }
     map_path_ = fs::path(dir_->path().toStdString()) / "demo-office.floorcue.json";
-    window_ = std::make_unique<MainWindow>();
-    auto prompts = std::make_unique<ScriptedPrompts>();
-    prompts_ = prompts.get();
-    window_->set_prompts(std::move(prompts));
-    QVERIFY(window_->open_map(map_path_));
+    window_ = open_window(map_path_, prompts_);
+    QVERIFY(window_ != nullptr);
     show_window(*window_);
   }
 
-  void cleanup() {
-    prompts_->save_choice = UserPrompts::SaveChoice::kDiscard;
-    window_.reset();
-  }
+  void cleanup() { discard_window(window_, prompts_); }
 
   void aRunOnASimulatedLogShowsWhatCoreEvalComputes() {
     set_inputs(kLogSeconds, kParticles);

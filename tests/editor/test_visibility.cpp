@@ -54,19 +54,13 @@ class TestVisibility : public QObject {
 
   void init() {
     dir_ = std::make_unique<QTemporaryDir>();
-    window_ = std::make_unique<MainWindow>();
-    auto prompts = std::make_unique<ScriptedPrompts>();
-    prompts_ = prompts.get();
-    window_->set_prompts(std::move(prompts));
     map_path_ = copy_test_map("small-office", *dir_);
-    QVERIFY(window_->open_map(map_path_));
+    window_ = open_window(map_path_, prompts_);
+    QVERIFY(window_ != nullptr);
     show_window(*window_);
   }
 
-  void cleanup() {
-    prompts_->save_choice = UserPrompts::SaveChoice::kDiscard;
-    window_.reset();
-  }
+  void cleanup() { discard_window(window_, prompts_); }
 
   void overlayShowsTheChosenClassOnFreeCellsOnly() {
     QVERIFY(window_->wait_for_visibility(60000));
