@@ -118,12 +118,16 @@ PreviewPanel::PreviewPanel(QWidget* parent)
   buttons->addWidget(run_button_);
   buttons->addWidget(compare_button_);
   buttons->addWidget(cancel_button_);
-  auto* layout = new QVBoxLayout(this);
+  // Inputs on the left, the numbers beside them: the dock is wide and low.
+  auto* inputs = new QVBoxLayout;
+  inputs->addLayout(form);
+  inputs->addLayout(buttons);
+  inputs->addWidget(progress_);
+  inputs->addWidget(status_);
+  inputs->addStretch(1);
+  auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
-  layout->addLayout(form);
-  layout->addLayout(buttons);
-  layout->addWidget(progress_);
-  layout->addWidget(status_);
+  layout->addLayout(inputs, 1);
   layout->addWidget(table_, 1);
 
   connect(browse, &QPushButton::clicked, this, &PreviewPanel::browse_log);
