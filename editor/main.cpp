@@ -1,10 +1,12 @@
-// floorcue-editor [MAP] [--screenshot OUT.png]: the semantic map editor.
+// floorcue-editor [MAP] [--screenshot OUT.png ...]: the semantic map editor.
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
 
 #include "core/common/error.hpp"
 #include "editor/app/file_controller.hpp"
@@ -13,6 +15,8 @@
 #include "editor/app/user_prompts.hpp"
 #include "editor/document/map_document.hpp"
 #include "editor/view/map_view.hpp"
+#include "editor/widgets/preview_panel.hpp"
+#include "editor/widgets/visibility_panel.hpp"
 
 namespace {
 
@@ -35,6 +39,56 @@ QSize parse_size(const QString& text) {
   return ok_w && ok_h && size.width() > 0 && size.height() > 0 ? size : QSize();
 }
 
+// --visibility CLASS, --see-from X,Y, --preview SECONDS: the Visibility and Localization preview
+// docks in use. False (message on stderr) for a bad value.
+bool show_visibility_and_preview(floorcue::editor::MainWindow& window, const QCommandLineParser& args) {
+  using floorcue::editor::PreviewPanel;
+  using floorcue::editor::VisibilityPanel;
+  const auto raise = [&window](const char* dock) {
+    if (auto* d = window.findChild<QDockWidget*>(dock)) d->raise();
+  };
+  if (args.isSet("visibility") || args.isSet("see-from")) {
+    raise("visibilityDock");
+    window.wait_for_visibility(600000);
+    VisibilityPanel* panel = window.visibility_panel();
+    if (args.isSet("visibility")) {
+      panel->set_current_class(args.value("visibility").toStdString());
+      if (panel->current_class() != args.value("visibility").toStdString()) {
+        std::cerr << "floorcue-editor: --visibility: no modelled class "
+                  << args.value("visibility").toStdString() << "\n";
+        return false;
+      }
+      panel->set_overlay_shown(true);
+    }
+    if (args.isSet("see-from")) {
+      const QStringList xy = args.value("see-from").split(',');
+      bool ok_x = false;
+      bool ok_y = false;
+      const double x = xy.size() == 2 ? xy[0].toDouble(&ok_x) : 0.0;
+      const double y = xy.size() == 2 ? xy[1].toDouble(&ok_y) : 0.0;
+      if (!ok_x || !ok_y) {
+        std::cerr << "floorcue-editor: --see-from wants X,Y in metres\n";
+        return false;
+      }
+      panel->show_from({x, y});
+    }
+  }
+  if (args.isSet("preview")) {
+    bool ok = false;
+    const double seconds = args.value("preview").toDouble(&ok);
+    if (!ok || seconds <= 0) {
+      std::cerr << "floorcue-editor: --preview wants a number of seconds\n";
+      return false;
+    }
+    raise("previewDock");
+    PreviewPanel* panel = window.preview_panel();
+    panel->findChild<QDoubleSpinBox*>("previewSeconds")->setValue(seconds);
+    panel->run();
+    while (panel->runner()->running()) QApplication::processEvents(QEventLoop::AllEvents, 50);
+  }
+  return true;
+}
+
 int screenshot(floorcue::editor::MainWindow& window, const QCommandLineParser& args) {
   const QSize size = parse_size(args.value("size"));
   if (!size.isValid()) {
@@ -51,6 +105,7 @@ int screenshot(floorcue::editor::MainWindow& window, const QCommandLineParser& a
   }
   window.view()->fit_to_window();
   window.wait_for_lint(60000);  // show the findings of the map, not "Linting…"
+  if (!show_visibility_and_preview(window, args)) return 2;
   try {
     floorcue::editor::save_screenshot(window, args.value("screenshot").toStdString());
   } catch (const floorcue::Error& e) {
@@ -79,6 +134,11 @@ int main(int argc, char** argv) {
   args.addOption({"size", "Window size for --screenshot (default 1400x900).", "WxH", "1400x900"});
   args.addOption({"select-room", "With --screenshot: select this room id first.", "ID"});
   args.addOption({"select-object", "With --screenshot: select this object id first.", "ID"});
+  args.addOption(
+      {"visibility", "With --screenshot: show the Visibility dock's heat map of this class.", "CLASS"});
+  args.addOption({"see-from", "With --screenshot: the objects and rays visible from this point.", "X,Y"});
+  args.addOption({"preview", "With --screenshot: a localization preview on a simulated route of this length.",
+                  "SECONDS"});
   args.process(app);
   if (args.positionalArguments().size() > 1) {
     std::cerr << "floorcue-editor: at most one MAP\n";
