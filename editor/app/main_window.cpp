@@ -8,6 +8,7 @@
 #include <QEventLoop>
 #include <QLabel>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QStatusBar>
 #include <QUndoGroup>
 #include <QUndoView>
@@ -98,12 +99,20 @@ void MainWindow::create_docks() {
   QDockWidget* objects = dock(tr("Objects"), "objectsDock", object_list_, Qt::RightDockWidgetArea);
   QDockWidget* history = dock(tr("History"), "historyDock", history_, Qt::LeftDockWidgetArea);
   QDockWidget* lint = dock(tr("Lint"), "lintDock", lint_panel_, Qt::BottomDockWidgetArea);
+  // Their forms are tall: scrolled, so that they do not set the window's minimum height.
+  const auto scrolled = [this](QWidget* panel) {
+    auto* area = new QScrollArea(this);
+    area->setWidget(panel);
+    area->setWidgetResizable(true);
+    area->setFrameShape(QFrame::NoFrame);
+    return area;
+  };
   QDockWidget* preview =
-      dock(tr("Localization preview"), "previewDock", preview_panel_, Qt::BottomDockWidgetArea);
+      dock(tr("Localization preview"), "previewDock", scrolled(preview_panel_), Qt::BottomDockWidgetArea);
   tabifyDockWidget(lint, preview);
   lint->raise();
   QDockWidget* visibility =
-      dock(tr("Visibility"), "visibilityDock", visibility_panel_, Qt::RightDockWidgetArea);
+      dock(tr("Visibility"), "visibilityDock", scrolled(visibility_panel_), Qt::RightDockWidgetArea);
   tabifyDockWidget(rooms, objects);
   tabifyDockWidget(objects, visibility);
   rooms->raise();
