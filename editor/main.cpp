@@ -81,10 +81,13 @@ bool show_visibility_and_preview(floorcue::editor::MainWindow& window, const QCo
       return false;
     }
     raise("previewDock");
+    if (auto* dock = window.findChild<QDockWidget*>("previewDock"))
+      window.resizeDocks({dock}, {280}, Qt::Vertical);  // room for the whole result table
     PreviewPanel* panel = window.preview_panel();
     panel->findChild<QDoubleSpinBox*>("previewSeconds")->setValue(seconds);
     panel->run();
     while (panel->runner()->running()) QApplication::processEvents(QEventLoop::AllEvents, 50);
+    window.view()->fit_to_window();  // the taller dock left less room for the map
   }
   return true;
 }
