@@ -6,9 +6,13 @@
 #include <vector>
 
 #include <QGraphicsScene>
+#include <QPolygonF>
+#include <QVector>
 
 #include "core/map/geometry.hpp"
+#include "editor/view/visibility_overlay.hpp"
 
+class QGraphicsItemGroup;
 class QGraphicsPixmapItem;
 class QGraphicsRectItem;
 
@@ -53,8 +57,19 @@ class MapScene final : public QGraphicsScene {
   void set_draft_rect(const QRectF& scene_rect, const QColor& color);
   // Handles at these scene points (empty: none).
   void set_handles(const std::vector<QPointF>& scene_points);
+  // The visibility heat map over the floor plan, one image pixel per grid cell (a null image
+  // hides it), and the rays of "see from here" (empty: none). Both go when the level changes.
+  void set_visibility_overlay(const QImage& image);
+  [[nodiscard]] QImage visibility_overlay() const;  // null when hidden
+  void set_rays(const std::vector<SceneRay>& rays);
+  [[nodiscard]] int ray_count() const;
+  // The localization preview: a particle sample, the estimated and the true path (world
+  // metres; empty: nothing).
+  void set_preview(const QVector<QPointF>& particles_world, const QPolygonF& estimate_world,
+                   const QPolygonF& truth_world);
+  [[nodiscard]] int preview_particle_count() const { return preview_particles_; }
 
- signals:
+ Q_SIGNALS:
   void classVisibilityChanged();
 
  private:
@@ -68,6 +83,10 @@ class MapScene final : public QGraphicsScene {
   MapDocument* document_;
   QGraphicsPixmapItem* floor_plan_ = nullptr;
   QGraphicsRectItem* draft_ = nullptr;
+  QGraphicsPixmapItem* visibility_ = nullptr;
+  QGraphicsItemGroup* rays_ = nullptr;
+  QGraphicsItemGroup* preview_ = nullptr;
+  int preview_particles_ = 0;
   std::map<int, ObjectItem*> objects_;
   std::map<int, RoomItem*> rooms_;
   std::map<int, RoomLabel*> labels_;
