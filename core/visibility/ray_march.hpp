@@ -52,8 +52,11 @@ inline int64_t crossings_before(int64_t key, int64_t a) { return (key + a - 1) /
 // returns kStop to end the ray (it must stop on cells outside the grid). `max_jump(col, row)`
 // returns the largest square radius, at most skip - 1, that the ray may cross without visits:
 // the cells there must not matter to the visitor. `range_cells` <= 0 means unlimited.
+// Always inlined, so that the visitors' state lives in registers: out of line, the march
+// reloaded their captures from memory at every cell (JMap build 0.67-0.74 s -> 0.60 s).
 template <class Visit, class MaxJump>
-void march_ray(const RayDirection& d, double range_cells, int col0, int row0, Visit&& visit, MaxJump&& max_jump) {
+[[gnu::always_inline]] inline void march_ray(const RayDirection& d, double range_cells, int col0, int row0,
+                                             Visit&& visit, MaxJump&& max_jump) {
   const bool limited = range_cells > 0;
   int64_t n = 0;  // vertical-edge crossings done
   int64_t m = 0;  // horizontal-edge crossings done
@@ -63,7 +66,8 @@ void march_ray(const RayDirection& d, double range_cells, int col0, int row0, Vi
     const int64_t r = max_jump(col, row);
     if (r >= 1) {
       // Jump to just before the ray leaves the square of radius r around (col, row).
-      const bool via_x = d.step_row == 0 || (d.step_col != 0 && (2 * (n + r) + 1) * d.ay <= (2 * (m + r) + 1) * d.ax);
+      const bool via_x =
+          d.step_row == 0 || (d.step_col != 0 && (2 * (n + r) + 1) * d.ay <= (2 * (m + r) + 1) * d.ax);
       if (via_x) {
         n += r;
         if (d.step_row != 0) m = ray_detail::crossings_before((2 * n + 1) * d.ay, d.ax);
@@ -102,8 +106,8 @@ void march_ray(const RayDirection& d, double range_cells, int col0, int row0, Vi
 }
 
 // The union of the labels a ray from free cell (col, row) sees, kBlockedLabel cleared.
-[[nodiscard]] inline CellLabel cast_labels(const VisibilityRaster& raster, const RayDirection& d, double range_cells,
-                                           int col, int row) {
+[[nodiscard]] inline CellLabel cast_labels(const VisibilityRaster& raster, const RayDirection& d,
+                                           double range_cells, int col, int row) {
   CellLabel seen = raster.labels[raster.index(col, row)];
   const CellLabel* labels = raster.labels.data();
   const uint8_t* skip = raster.skip.data();
@@ -112,7 +116,8 @@ void march_ray(const RayDirection& d, double range_cells, int col0, int row0, Vi
   march_ray(
       d, range_cells, col, row,
       [&](int c, int r) {
-        if (static_cast<unsigned>(c) >= static_cast<unsigned>(w) || static_cast<unsigned>(r) >= static_cast<unsigned>(h)) {
+        if (static_cast<unsigned>(c) >= static_cast<unsigned>(w) ||
+            static_cast<unsigned>(r) >= static_cast<unsigned>(h)) {
           return RayStep::kStop;
         }
         const CellLabel l = labels[static_cast<size_t>(r) * static_cast<size_t>(w) + static_cast<size_t>(c)];

@@ -42,7 +42,29 @@ std::vector<GridBox> changed_boxes(const std::vector<Footprint>& before,
                                 std::back_inserter(diff));
   std::vector<GridBox> boxes;
   for (const Footprint& f : diff) {
-    if (std::find(boxes.begin(), boxes.end(), f.box) == boxes.end()) boxes.push_back(f.box);
+    if (!f.box.empty() && std::find(boxes.begin(), boxes.end(), f.box) == boxes.end()) boxes.push_back(f.box);
+  }
+  // Two boxes whose bounding box has no more cells than the two together (an object moved by
+  // less than its size, or resized) are searched as that one box: every ray that meets either
+  // meets it, and recomputing a (cell, bin) pair whose ray meets neither gives what it had, so
+  // the result is the same, for about half the search.
+  const auto cells = [](const GridBox& b) {
+    return int64_t{b.col_max - b.col_min + 1} * int64_t{b.row_max - b.row_min + 1};
+  };
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (size_t i = 0; i < boxes.size() && !merged; ++i) {
+      for (size_t j = i + 1; j < boxes.size() && !merged; ++j) {
+        const GridBox u{
+            std::min(boxes[i].col_min, boxes[j].col_min), std::min(boxes[i].row_min, boxes[j].row_min),
+            std::max(boxes[i].col_max, boxes[j].col_max), std::max(boxes[i].row_max, boxes[j].row_max)};
+        if (cells(u) <= cells(boxes[i]) + cells(boxes[j])) {
+          boxes[i] = u;
+          boxes.erase(boxes.begin() + static_cast<ptrdiff_t>(j));
+          merged = true;
+        }
+      }
+    }
   }
   return boxes;
 }
