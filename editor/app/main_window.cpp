@@ -62,7 +62,12 @@ MainWindow::MainWindow(QWidget* parent)
 }
 
 MainWindow::~MainWindow() {
-  // The tools and widgets refer to the scene and document: detach them first.
+  // The tools and widgets refer to the scene and document: detach them first. The document
+  // outlives the scene (its FileController is a child widget, deleted after the members), and
+  // its undo stack signals on destruction, so a panel still connected would reach a deleted
+  // scene (ASan: heap-use-after-free in VisibilityPanel::refresh_from_here).
+  visibility_panel_->set_document(nullptr, nullptr);
+  preview_panel_->set_document(nullptr, nullptr);
   tools_->set_context(nullptr, nullptr, view_);
   view_->set_map_scene(nullptr);
 }
