@@ -62,14 +62,12 @@ MainWindow::MainWindow(QWidget* parent)
 }
 
 MainWindow::~MainWindow() {
-  // The tools and widgets refer to the scene and document: detach them first. The document
-  // outlives the scene (its FileController is a child widget, deleted after the members), and
-  // its undo stack signals on destruction, so a panel still connected would reach a deleted
-  // scene (ASan: heap-use-after-free in VisibilityPanel::refresh_from_here).
-  visibility_panel_->set_document(nullptr, nullptr);
-  preview_panel_->set_document(nullptr, nullptr);
-  tools_->set_context(nullptr, nullptr, view_);
-  view_->set_map_scene(nullptr);
+  // The tools, view and panels refer to the scene and the document: detach them all, as for a
+  // closed document, while both still exist. The scene member is destroyed before the document
+  // (its FileController is a child widget, deleted after the members), and the document's undo
+  // stack signals while it is destroyed, so a panel left connected would reach a deleted scene
+  // (ASan caught VisibilityPanel::refresh_from_here doing so).
+  on_document_changed(nullptr);
 }
 
 MapDocument* MainWindow::document() const { return files_->document(); }
