@@ -26,6 +26,11 @@ find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)
+if(FLOORCUE_FUZZ)
+  # A fuzzing build is the core and its fuzz targets only (docs/fuzzing.md).
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(cli)
 if(FLOORCUE_BUILD_EDITOR)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Test)

@@ -100,7 +100,7 @@ floorcue_set_warnings(floorcue_core)
 # The particle filter's and the visibility builder's inner loops gain about 2x from -O3 over
 # RelWithDebInfo's -O2 (beam-end update 3.1 -> 1.5 ms, tests/benchmarks/localizer_benchmark).
 # Sanitizer builds keep their flags.
-if(NOT FLOORCUE_SANITIZE)
+if(NOT FLOORCUE_SANITIZE AND NOT FLOORCUE_FUZZ)
   set(FLOORCUE_HOT_SOURCES ${FLOORCUE_CORE_SOURCES})
   list(FILTER FLOORCUE_HOT_SOURCES INCLUDE REGEX "/core/(localization|visibility)/")
   set_source_files_properties(${FLOORCUE_HOT_SOURCES} PROPERTIES

@@ -32,6 +32,8 @@ foreach(dir ${core_modules})
   endif()
 endforeach()
 floorcue_add_test_binary(test_cli "${CMAKE_CURRENT_SOURCE_DIR}/cli")
+# The fuzz targets, replayed on the inputs that once crashed them (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)
 
 if(FLOORCUE_BUILD_EDITOR AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt")
   add_subdirectory(editor)

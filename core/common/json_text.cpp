@@ -1,6 +1,7 @@
 #include "core/common/json_text.hpp"
 
 #include <cmath>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -237,6 +238,36 @@ class LineScanner {
 
 }  // namespace
 
+Error json_syntax_error(const nlohmann::json::exception& e, std::string_view text, const std::string& file,
+                        int first_line) {
+  std::string what = e.what();
+  std::optional<size_t> pos;
+  if (const auto* syntax = dynamic_cast<const nlohmann::json::parse_error*>(&e)) {
+    // "[json.exception.parse_error.101] parse error at line 1, column 5: syntax error ..."
+    const auto colon = what.find(": ");
+    if (colon != std::string::npos) what = what.substr(colon + 2);
+    pos = syntax->byte > 0 ? syntax->byte - 1 : 0;
+  } else {
+    // "[json.exception.out_of_range.406] number overflow parsing '1e400'"
+    const auto bracket = what.find("] ");
+    if (bracket != std::string::npos) what = what.substr(bracket + 2);
+    const auto open = what.find('\'');
+    const auto close = what.rfind('\'');
+    if (open != std::string::npos && close > open) {
+      const size_t at = text.find(what.substr(open + 1, close - open - 1));
+      if (at != std::string_view::npos) pos = at;
+    }
+    if (e.id == 406) what += " (larger than a double can hold)";
+  }
+  SourceLocation where{file, 0, 0, ""};
+  if (pos) {
+    const auto [line, col] = line_column(text, *pos);
+    where.line = line + first_line - 1;
+    where.column = col;
+  }
+  return Error("invalid JSON: " + what, where);
+}
+
 nlohmann::ordered_json parse_json(std::string_view text, const std::string& file) {
   DuplicateKeyChecker checker;
   nlohmann::ordered_json doc;
@@ -246,13 +277,8 @@ nlohmann::ordered_json parse_json(std::string_view text, const std::string& file
         [&checker](int depth, nlohmann::ordered_json::parse_event_t event, nlohmann::ordered_json& parsed) {
           return checker(depth, event, parsed);
         });
-  } catch (const nlohmann::json::parse_error& e) {
-    const auto [line, col] = line_column(text, e.byte > 0 ? e.byte - 1 : 0);
-    std::string what = e.what();
-    // nlohmann's message starts with "[json.exception.parse_error.101] parse error at line..."
-    const auto colon = what.find(": ");
-    if (colon != std::string::npos) what = what.substr(colon + 2);
-    throw Error("invalid JSON: " + what, {file, line, col, ""});
+  } catch (const nlohmann::json::exception& e) {
+    throw json_syntax_error(e, text, file);
   }
   if (!checker.duplicate_.empty()) {
     throw Error("duplicate key \"" + checker.duplicate_ + "\"", {file});

@@ -6,11 +6,20 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/common/error.hpp"
+
 namespace floorcue {
 
 // Parses JSON text; a syntax error becomes floorcue::Error with file, line and column.
 // Duplicate keys are an error too (nlohmann would silently keep the last one).
 [[nodiscard]] nlohmann::ordered_json parse_json(std::string_view text, const std::string& file);
+
+// The floorcue::Error for an exception nlohmann threw while parsing `text`: a syntax error, or
+// a number too large for a double (nlohmann's out_of_range 406, which is not a parse_error and
+// names no place, so the number is looked up in `text`). "invalid JSON: <what>" at the line and
+// column; `first_line` is the file line `text` starts on (for one line of a JSON-lines file).
+[[nodiscard]] Error json_syntax_error(const nlohmann::json::exception& e, std::string_view text,
+                                      const std::string& file, int first_line = 1);
 
 // Maps every JSON pointer in `text` to the 1-based line where its value starts, so that
 // findings about a parsed document can name the line. Tolerates malformed text (stops there).

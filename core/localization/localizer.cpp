@@ -17,6 +17,9 @@ template <class... Ts>
 struct Overloaded : Ts... {
   using Ts::operator()...;
 };
+// Spelled out for clang 14 (the fuzzing build), which does not deduce aggregates' arguments.
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
 
 MotionModel make_motion_model(const MotionSection& m) {
   if (m.model == MotionModelKind::kDiffDrive) return MotionModel(DiffDriveMotionModel(m.diff_drive));

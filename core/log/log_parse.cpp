@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.hpp"
+#include "core/common/json_text.hpp"
 
 namespace floorcue {
 
@@ -23,7 +24,9 @@ struct Place {
   }
 };
 
-std::string child(const std::string& pointer, std::string_view key) { return pointer + "/" + std::string(key); }
+std::string child(const std::string& pointer, std::string_view key) {
+  return pointer + "/" + std::string(key);
+}
 std::string child(const std::string& pointer, size_t index) { return pointer + "/" + std::to_string(index); }
 
 const char* type_name(const Json& j) { return j.type_name(); }
@@ -45,11 +48,13 @@ double number(const Json& obj, std::string_view key, const std::string& pointer,
 int integer(const Json& obj, std::string_view key, const std::string& pointer, const Place& at) {
   const Json& v = required(obj, key, pointer, at);
   if (!v.is_number_integer()) {
-    at.fail(child(pointer, key), "field \"" + std::string(key) + "\" must be an integer, not " + type_name(v));
+    at.fail(child(pointer, key),
+            "field \"" + std::string(key) + "\" must be an integer, not " + type_name(v));
   }
   const auto value = v.get<int64_t>();
   if (value < 0 || value > 100'000'000) {
-    at.fail(child(pointer, key), "field \"" + std::string(key) + "\" is out of range: " + std::to_string(value));
+    at.fail(child(pointer, key),
+            "field \"" + std::string(key) + "\" is out of range: " + std::to_string(value));
   }
   return static_cast<int>(value);
 }
@@ -62,7 +67,8 @@ std::string string(const Json& obj, std::string_view key, const std::string& poi
   return v.get<std::string>();
 }
 
-std::string optional_string(const Json& obj, std::string_view key, const std::string& pointer, const Place& at) {
+std::string optional_string(const Json& obj, std::string_view key, const std::string& pointer,
+                            const Place& at) {
   const auto it = obj.find(key);
   if (it == obj.end() || it->is_null()) return {};
   if (!it->is_string()) at.fail(child(pointer, key), "field \"" + std::string(key) + "\" must be a string");
@@ -72,7 +78,8 @@ std::string optional_string(const Json& obj, std::string_view key, const std::st
 Pose2 pose(const Json& obj, std::string_view key, const std::string& pointer, const Place& at) {
   const Json& v = required(obj, key, pointer, at);
   const std::string p = child(pointer, key);
-  if (!v.is_array() || v.size() != 3 || !std::all_of(v.begin(), v.end(), [](const Json& e) { return e.is_number(); })) {
+  if (!v.is_array() || v.size() != 3 ||
+      !std::all_of(v.begin(), v.end(), [](const Json& e) { return e.is_number(); })) {
     at.fail(p, "field \"" + std::string(key) + "\" must be a pose [x, y, yaw] of 3 numbers");
   }
   return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
@@ -90,9 +97,8 @@ Json parse_line_json(std::string_view line, const Place& at) {
     try {
       const Json again = Json::parse(line.begin(), line.end());
       (void)again;
-    } catch (const Json::parse_error& e) {
-      throw Error("invalid JSON: " + std::string(e.what()).substr(std::string(e.what()).find(']') + 2),
-                  SourceLocation{at.file, at.line, static_cast<int>(e.byte), ""});
+    } catch (const Json::exception& e) {
+      throw json_syntax_error(e, line, at.file, at.line);
     }
     at.fail("", "invalid JSON");
   }
@@ -133,7 +139,8 @@ CameraInfo parse_camera(const Json& v, const std::string& p, const Place& at) {
 }
 
 template <typename T, typename ParseOne>
-std::vector<T> parse_sensor_list(const Json& header, std::string_view key, const Place& at, ParseOne parse_one) {
+std::vector<T> parse_sensor_list(const Json& header, std::string_view key, const Place& at,
+                                 ParseOne parse_one) {
   std::vector<T> out;
   const auto it = header.find(key);
   if (it == header.end() || it->is_null()) return out;
@@ -157,8 +164,9 @@ ScanRecord parse_scan(const Json& j, const LogHeader& header, const Place& at) {
   const Json& ranges = required(j, "ranges", "", at);
   const auto count = static_cast<size_t>(header.lidars[static_cast<size_t>(r.lidar)].count);
   if (!ranges.is_array() || ranges.size() != count) {
-    at.fail("/ranges", "field \"ranges\" must be an array of " + std::to_string(count) + " entries (lidar \"" +
-                           id + "\" count)" + (ranges.is_array() ? ", not " + std::to_string(ranges.size()) : ""));
+    at.fail("/ranges", "field \"ranges\" must be an array of " + std::to_string(count) +
+                           " entries (lidar \"" + id + "\" count)" +
+                           (ranges.is_array() ? ", not " + std::to_string(ranges.size()) : ""));
   }
   r.ranges_m.resize(count);
   for (size_t i = 0; i < count; ++i) {
@@ -196,14 +204,16 @@ DetectionsRecord parse_detections(const Json& j, const LogHeader& header, const 
   const Json& objects = required(j, "objects", "", at);
   if (!objects.is_array()) at.fail("/objects", "field \"objects\" must be an array");
   r.objects.reserve(objects.size());
-  for (size_t i = 0; i < objects.size(); ++i) r.objects.push_back(parse_detection(objects[i], child("/objects", i), at));
+  for (size_t i = 0; i < objects.size(); ++i)
+    r.objects.push_back(parse_detection(objects[i], child("/objects", i), at));
   return r;
 }
 
 }  // namespace
 
 bool is_blank_line(std::string_view line) {
-  return std::all_of(line.begin(), line.end(), [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; });
+  return std::all_of(line.begin(), line.end(),
+                     [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; });
 }
 
 LogHeader parse_log_header(std::string_view line, const std::string& file, int line_number) {
@@ -211,14 +221,17 @@ LogHeader parse_log_header(std::string_view line, const std::string& file, int l
   const Json j = parse_line_json(line, at);
   object_at(j, "", at, "the header");
   const std::string type = string(j, "type", "", at);
-  if (type != "header") at.fail("/type", "line 1 must be the header (type \"header\"), not type \"" + type + "\"");
+  if (type != "header")
+    at.fail("/type", "line 1 must be the header (type \"header\"), not type \"" + type + "\"");
   const std::string format = string(j, "format", "", at);
-  if (format != kLogFormat) at.fail("/format", "field \"format\" must be \"floorcue-log\", not \"" + format + "\"");
+  if (format != kLogFormat)
+    at.fail("/format", "field \"format\" must be \"floorcue-log\", not \"" + format + "\"");
   LogHeader h;
   h.version = integer(j, "version", "", at);
   if (h.version != kLogVersion) {
-    at.fail("/version", "log version " + std::to_string(h.version) + " is not supported (this reader reads version " +
-                            std::to_string(kLogVersion) + ")");
+    at.fail("/version", "log version " + std::to_string(h.version) +
+                            " is not supported (this reader reads version " + std::to_string(kLogVersion) +
+                            ")");
   }
   h.robot = optional_string(j, "robot", "", at);
   h.notes = optional_string(j, "notes", "", at);

@@ -230,8 +230,9 @@ std::vector<RegionMatch> best_match_iou(const cv::Mat& reference, const cv::Mat&
   std::vector<RegionMatch> out;
   for (const auto& [r, cells] : ref_cells) out.push_back(RegionMatch{r, 0, 0.0, cells});
   for (const auto& [rc, inter] : both) {
+    const int ref_label = rc.first;  // clang 14 cannot capture a structured binding
     RegionMatch& m = *std::find_if(out.begin(), out.end(),
-                                   [&](const RegionMatch& x) { return x.reference_label == rc.first; });
+                                   [&](const RegionMatch& x) { return x.reference_label == ref_label; });
     const double iou = static_cast<double>(inter) / (m.reference_cells + cand_cells[rc.second] - inter);
     if (iou > m.iou) {
       m.iou = iou;

@@ -48,6 +48,19 @@ TEST(ParseJson, SyntaxErrorsNameLineAndColumn) {
   }
 }
 
+// Found by fuzz_configs (tests/fuzz/regressions/fuzz_configs/lint-number-overflow-1e400):
+// nlohmann reports a number too large for a double as out_of_range, not parse_error, and it
+// escaped every reader as an unexpected exception.
+TEST(ParseJson, ANumberTooLargeForADoubleIsAnErrorAtItsPlace) {
+  try {
+    (void)parse_json("{\n  \"a\": [1,\n    -1e400]\n}", "f.json");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "f.json:3:5: invalid JSON: number overflow parsing '-1e400' (larger than a double can hold)");
+  }
+}
+
 TEST(ParseJson, RejectsDuplicateKeysAtAnyDepth) {
   EXPECT_THROW((void)parse_json(R"({"a": {"b": 1, "b": 2}})", "f"), Error);
   EXPECT_NO_THROW((void)parse_json(R"({"a": {"b": 1}, "c": {"b": 2}})", "f"));

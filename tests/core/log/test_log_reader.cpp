@@ -74,10 +74,10 @@ TEST(LogReader, ReadsTheSpecExample) {
 
 TEST(LogReader, IgnoresUnknownFieldsRecordTypesAndBlankLines) {
   TempDir tmp;
-  write_text(tmp / "log.jsonl",
-             "\n" + kHeader.substr(0, kHeader.size() - 1) + R"(,"extra":{"a":1}})" + "\n\n" +
-                 R"({"type":"imu","t":0.5,"gyro":[1,2,3]})" + "\n" + R"({"type":"thing_without_time"})" + "\n" +
-                 R"({"type":"odom","t":1,"pose":[1,2,3],"covariance":[0]})" + "\n   \n");
+  write_text(tmp / "log.jsonl", "\n" + kHeader.substr(0, kHeader.size() - 1) + R"(,"extra":{"a":1}})" +
+                                    "\n\n" + R"({"type":"imu","t":0.5,"gyro":[1,2,3]})" + "\n" +
+                                    R"({"type":"thing_without_time"})" + "\n" +
+                                    R"({"type":"odom","t":1,"pose":[1,2,3],"covariance":[0]})" + "\n   \n");
   const auto records = read_all(tmp / "log.jsonl");
   ASSERT_EQ(records.size(), 1U);
   EXPECT_EQ(std::get<OdomRecord>(records[0]).pose, (Pose2{1, 2, 3}));
@@ -115,8 +115,9 @@ TEST(LogReader, RejectsScansOfTheWrongLengthAndUnknownSensors) {
             std::string::npos);
   EXPECT_NE(error_of(R"({"type":"scan","t":0,"lidar":"front","ranges":[1,"x",2]})").find("/ranges/1"),
             std::string::npos);
-  EXPECT_NE(error_of(R"({"type":"scan","t":0,"lidar":"back","ranges":[1,2,3]})").find("unknown lidar \"back\""),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(R"({"type":"scan","t":0,"lidar":"back","ranges":[1,2,3]})").find("unknown lidar \"back\""),
+      std::string::npos);
   EXPECT_NE(error_of(R"({"type":"detections","t":0,"camera":"cam9","objects":[]})").find("unknown camera"),
             std::string::npos);
 }
@@ -133,8 +134,10 @@ TEST(LogReader, RejectsBadHeadersAndBadJson) {
     return "";
   };
   EXPECT_NE(header_error("").find("header (line 1) is missing"), std::string::npos);
-  EXPECT_NE(header_error(R"({"type":"odom","t":0,"pose":[0,0,0]})").find("must be the header"), std::string::npos);
-  EXPECT_NE(header_error(R"({"type":"header","format":"other","version":1})").find("/format"), std::string::npos);
+  EXPECT_NE(header_error(R"({"type":"odom","t":0,"pose":[0,0,0]})").find("must be the header"),
+            std::string::npos);
+  EXPECT_NE(header_error(R"({"type":"header","format":"other","version":1})").find("/format"),
+            std::string::npos);
   EXPECT_NE(header_error(R"({"type":"header","format":"floorcue-log","version":2})").find("version 2"),
             std::string::npos);
   EXPECT_NE(header_error(R"({"type":"header","format":"floorcue-log","version":1,"lidars":[{"id":"a"}]})")
@@ -143,6 +146,13 @@ TEST(LogReader, RejectsBadHeadersAndBadJson) {
   const std::string e = error_of(R"({"type":"odom","t":0,"pose":[0,0,0])");
   EXPECT_NE(e.find("log.jsonl:2:"), std::string::npos) << e;  // line and column
   EXPECT_NE(e.find("invalid JSON"), std::string::npos) << e;
+  // A number too large for a double is nlohmann's out_of_range, not a parse error: once it
+  // escaped the reader as an unexpected exception (the same bug fuzz_configs found in parse_json).
+  EXPECT_NE(error_of(R"({"type":"odom","t":0,"pose":[1e999,0,0]})")
+                .find("log.jsonl:2:30: invalid JSON: number overflow parsing '1e999' (larger than a double "
+                      "can hold)"),
+            std::string::npos)
+      << error_of(R"({"type":"odom","t":0,"pose":[1e999,0,0]})");
 }
 
 TEST(LogReader, ReadsGzipAndRejectsATruncatedOne) {
