@@ -5,6 +5,7 @@ foreach(src ${FLOORCUE_BENCHMARKS})
   add_executable(${name} "${src}")
   target_link_libraries(${name} PRIVATE floorcue_core)
   # Default place of the real data set: ../shared/data beside the checkout.
-  target_compile_definitions(${name} PRIVATE FLOORCUE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  target_compile_definitions(${name} PRIVATE FLOORCUE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+                                             FLOORCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   floorcue_set_warnings(${name})
 endforeach()
