@@ -25,6 +25,46 @@ std::pair<int, int> line_column(std::string_view text, size_t pos) {
   return {line, col};
 }
 
+// Refuses text nested deeper than kMaxJsonDepth before it is parsed: schema validation and
+// the readers walk documents recursively, so a deep one would overflow the stack.
+void check_depth(std::string_view text, const std::string& file) {
+  int depth = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) {
+        const auto [line, col] = line_column(text, i);
+        throw Error("JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels",
+                    {file, line, col});
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
+// nlohmann reports a number beyond double ("1e400") as out_of_range.406 without a position:
+// find the number in the text to name its line and column.
+[[noreturn]] void throw_number_overflow(std::string_view text, const std::string& file,
+                                        const std::string& what) {
+  const size_t open = what.find('\'');
+  const size_t close = what.rfind('\'');
+  const std::string number = open < close ? what.substr(open + 1, close - open - 1) : "";
+  const size_t at = number.empty() ? std::string_view::npos : text.find(number);
+  const auto [line, col] = at == std::string_view::npos ? std::pair{0, 0} : line_column(text, at);
+  throw Error("invalid JSON: number " + number + " is out of range (a double holds at most about 1.8e308)",
+              {file, line, col});
+}
+
 // Rejects duplicate keys while parsing (nlohmann's callback sees every key).
 class DuplicateKeyChecker {
  public:
@@ -37,10 +77,14 @@ class DuplicateKeyChecker {
     } else if (event == Event::key) {
       if (keys_.size() <= d) keys_.resize(d + 1);
       const std::string& key = parsed.get_ref<const std::string&>();
-      if (!keys_[d].insert(key).second) duplicate_ = key;
+      if (!keys_[d].insert(key).second && !found_) {
+        found_ = true;
+        duplicate_ = key;
+      }
     }
     return true;
   }
+  bool found_ = false;  // a key may be "", so the flag and not an empty duplicate_ says it
   std::string duplicate_;
 
  private:
@@ -173,6 +217,7 @@ class LineScanner {
   }
 
   bool object(const std::string& pointer) {
+    std::set<std::string> keys;
     ++pos_;
     skip_ws();
     if (!at_end() && text_[pos_] == '}') {
@@ -182,7 +227,11 @@ class LineScanner {
     while (!at_end()) {
       skip_ws();
       if (at_end() || text_[pos_] != '"') return false;
+      const int key_line = line_;
       const std::string key = string_token();
+      if (!keys.insert(key).second && duplicate_.line == 0) {
+        duplicate_ = {json_pointer_append(pointer, key), key_line};
+      }
       skip_ws();
       if (at_end() || text_[pos_] != ':') return false;
       ++pos_;
@@ -230,6 +279,11 @@ class LineScanner {
 
   std::string_view text_;
   std::map<std::string, int>& lines_;
+
+ public:
+  DuplicateKey duplicate_;  // the first key repeated in its object (line 0 = none)
+
+ private:
   size_t pos_ = 0;
   int line_ = 1;
   int depth_ = 0;
@@ -238,6 +292,7 @@ class LineScanner {
 }  // namespace
 
 nlohmann::ordered_json parse_json(std::string_view text, const std::string& file) {
+  check_depth(text, file);
   DuplicateKeyChecker checker;
   nlohmann::ordered_json doc;
   try {
@@ -253,9 +308,13 @@ nlohmann::ordered_json parse_json(std::string_view text, const std::string& file
     const auto colon = what.find(": ");
     if (colon != std::string::npos) what = what.substr(colon + 2);
     throw Error("invalid JSON: " + what, {file, line, col, ""});
+  } catch (const nlohmann::json::out_of_range& e) {
+    throw_number_overflow(text, file, e.what());
   }
-  if (!checker.duplicate_.empty()) {
-    throw Error("duplicate key \"" + checker.duplicate_ + "\"", {file});
+  if (checker.found_) {
+    const DuplicateKey where = find_duplicate_key(text);
+    throw Error("duplicate key \"" + checker.duplicate_ + "\" (a key may appear only once in an object)",
+                {file, where.line, 0, where.pointer});
   }
   return doc;
 }
@@ -263,6 +322,13 @@ nlohmann::ordered_json parse_json(std::string_view text, const std::string& file
 JsonLineIndex::JsonLineIndex(std::string_view text) {
   LineScanner scanner(text, lines_);
   scanner.run();
+}
+
+DuplicateKey find_duplicate_key(std::string_view text) {
+  std::map<std::string, int> lines;
+  LineScanner scanner(text, lines);
+  scanner.run();
+  return scanner.duplicate_;
 }
 
 int JsonLineIndex::line_of(const std::string& pointer) const {

@@ -8,9 +8,21 @@
 
 namespace floorcue {
 
+// Deepest nesting of arrays and objects parse_json accepts (the formats need fewer than 10).
+inline constexpr int kMaxJsonDepth = 256;
+
 // Parses JSON text; a syntax error becomes floorcue::Error with file, line and column.
-// Duplicate keys are an error too (nlohmann would silently keep the last one).
+// Duplicate keys are an error too (nlohmann would silently keep the last one), and so are a
+// number beyond double (1e400) and nesting deeper than kMaxJsonDepth.
 [[nodiscard]] nlohmann::ordered_json parse_json(std::string_view text, const std::string& file);
+
+// The first key that appears twice in one object of `text`: its JSON pointer and 1-based line
+// (line 0 when there is none). Tolerates malformed text (stops there).
+struct DuplicateKey {
+  std::string pointer;
+  int line = 0;
+};
+[[nodiscard]] DuplicateKey find_duplicate_key(std::string_view text);
 
 // Maps every JSON pointer in `text` to the 1-based line where its value starts, so that
 // findings about a parsed document can name the line. Tolerates malformed text (stops there).
