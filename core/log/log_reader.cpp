@@ -3,6 +3,7 @@
 #include <zlib.h>
 
 #include <cstring>
+#include <vector>
 
 #include "core/common/error.hpp"
 #include "core/log/log_parse.hpp"
@@ -11,6 +12,10 @@ namespace floorcue {
 
 struct LogReader::Gz {
   gzFile file = nullptr;
+  std::vector<char> buffer = std::vector<char>(size_t{1} << 18);
+  size_t pos = 0;     // next unread byte of buffer
+  size_t end = 0;     // bytes in buffer
+  std::string error;  // a read error met after the bytes before it were buffered
   ~Gz() {
     if (file != nullptr) gzclose(file);
   }
@@ -32,25 +37,49 @@ LogReader::LogReader(const std::filesystem::path& path) : gz_(std::make_unique<G
 
 LogReader::~LogReader() = default;
 
+// Reads through a buffer of its own rather than gzgets, so that a NUL byte stays in the line
+// (where the JSON parser names it) and an over-long line is refused before it is buffered.
 bool LogReader::read_line() {
   line_.clear();
-  char buffer[1 << 16];
+  Gz& gz = *gz_;
   bool any = false;
-  while (gzgets(gz_->file, buffer, sizeof(buffer)) != nullptr) {
+  while (true) {
+    if (gz.pos == gz.end) {
+      if (!gz.error.empty()) {
+        throw Error("cannot read log: " + gz.error + " (truncated or corrupt compressed file?)",
+                    SourceLocation{file_, line_number_ + 1});
+      }
+      const int n = gzread(gz.file, gz.buffer.data(), static_cast<unsigned>(gz.buffer.size()));
+      int err = Z_OK;
+      std::string message = gzerror(gz.file, &err);
+      if (n < 0 || (err != Z_OK && err != Z_STREAM_END)) {
+        // zlib starts its message with the path, which the location names already.
+        if (message.rfind(file_ + ": ", 0) == 0) message = message.substr(file_.size() + 2);
+        gz.error = message.empty() ? "read error" : message;
+        if (n <= 0) continue;  // nothing before the error: report it now
+      }
+      if (n == 0) break;
+      gz.pos = 0;
+      gz.end = static_cast<size_t>(n);
+    }
     any = true;
-    const size_t n = std::strlen(buffer);
-    line_.append(buffer, n);
-    if (n > 0 && buffer[n - 1] == '\n') break;
-  }
-  int err = Z_OK;
-  const char* message = gzerror(gz_->file, &err);
-  if (err != Z_OK && err != Z_STREAM_END) {
-    throw Error(std::string("cannot read log: ") + message + " (truncated or corrupt compressed file?)",
-                SourceLocation{file_, line_number_ + 1});
+    const char* begin = gz.buffer.data() + gz.pos;
+    const auto* newline = static_cast<const char*>(std::memchr(begin, '\n', gz.end - gz.pos));
+    const size_t take = newline != nullptr ? static_cast<size_t>(newline - begin) : gz.end - gz.pos;
+    if (line_.size() + take > kMaxLogLineBytes) {
+      throw Error("line longer than " + std::to_string(kMaxLogLineBytes >> 20) +
+                      " MiB, the longest the log reader accepts (a record is one JSON object of a few kB)",
+                  SourceLocation{file_, line_number_ + 1});
+    }
+    line_.append(begin, take);
+    gz.pos += take;
+    if (newline != nullptr) {
+      ++gz.pos;
+      break;
+    }
   }
   if (!any) return false;
   ++line_number_;
-  if (!line_.empty() && line_.back() == '\n') line_.pop_back();
   return true;
 }
 

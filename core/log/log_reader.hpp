@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -19,6 +20,10 @@ namespace floorcue {
 // floorcue::Error naming the file, the line and the field: a malformed line, a missing
 // required field, an unknown lidar or camera id, a scan of the wrong length, a `t` smaller
 // than an earlier record's (timestamps must not go backwards).
+// The longest line LogReader accepts; a longer one is an error naming the line, raised once
+// this many bytes are read (the line is never held whole). Spec lines are a few kB.
+inline constexpr size_t kMaxLogLineBytes = size_t{64} << 20;
+
 class LogReader {
  public:
   explicit LogReader(const std::filesystem::path& path);
