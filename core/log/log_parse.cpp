@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.hpp"
+#include "core/common/json_text.hpp"
 
 namespace floorcue {
 
@@ -47,9 +48,12 @@ int integer(const Json& obj, std::string_view key, const std::string& pointer, c
   if (!v.is_number_integer()) {
     at.fail(child(pointer, key), "field \"" + std::string(key) + "\" must be an integer, not " + type_name(v));
   }
-  const auto value = v.get<int64_t>();
-  if (value < 0 || value > 100'000'000) {
-    at.fail(child(pointer, key), "field \"" + std::string(key) + "\" is out of range: " + std::to_string(value));
+  // An unsigned value above INT64_MAX (2^64 - 1) would read as negative: compare it unsigned.
+  const bool too_big = v.is_number_unsigned() && v.get<uint64_t>() > 100'000'000U;
+  const auto value = too_big ? int64_t{0} : v.get<int64_t>();
+  if (too_big || value < 0 || value > 100'000'000) {
+    at.fail(child(pointer, key),
+            "field \"" + std::string(key) + "\" is out of range 0..100000000: " + v.dump());
   }
   return static_cast<int>(value);
 }
@@ -83,18 +87,68 @@ const Json& object_at(const Json& v, const std::string& pointer, const Place& at
   return v;
 }
 
+// Notes the first key that appears twice in one object (nlohmann would keep the last).
+class DuplicateKeys {
+ public:
+  bool operator()(int depth, Json::parse_event_t event, Json& parsed) {
+    const auto d = static_cast<size_t>(depth);
+    if (event == Json::parse_event_t::object_start) {
+      if (seen_.size() <= d + 1) seen_.resize(d + 2);
+      seen_[d + 1].clear();
+    } else if (event == Json::parse_event_t::key && !found) {
+      if (seen_.size() <= d) seen_.resize(d + 1);
+      auto& keys = seen_[d];
+      const auto& key = parsed.get_ref<const std::string&>();
+      found = std::find(keys.begin(), keys.end(), key) != keys.end();
+      if (found) key_ = key;
+      keys.push_back(key);
+    }
+    return true;
+  }
+  bool found = false;
+  [[nodiscard]] const std::string& key() const { return key_; }
+
+ private:
+  std::vector<std::vector<std::string>> seen_;  // keys of the open object at each depth
+  std::string key_;
+};
+
 Json parse_line_json(std::string_view line, const Place& at) {
-  Json j = Json::parse(line.begin(), line.end(), nullptr, /*allow_exceptions=*/false);
+  DuplicateKeys duplicates;
+  Json j = Json::parse(
+      line.begin(), line.end(),
+      [&duplicates](int depth, Json::parse_event_t event, Json& parsed) {
+        return duplicates(depth, event, parsed);
+      },
+      /*allow_exceptions=*/false);
   if (j.is_discarded()) {
     // Re-parse with exceptions to learn where (only on the error path).
     try {
       const Json again = Json::parse(line.begin(), line.end());
       (void)again;
     } catch (const Json::parse_error& e) {
-      throw Error("invalid JSON: " + std::string(e.what()).substr(std::string(e.what()).find(']') + 2),
-                  SourceLocation{at.file, at.line, static_cast<int>(e.byte), ""});
+      // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 61: ...";
+      // the line is always 1 within one log line, so keep only what follows.
+      std::string what = e.what();
+      const size_t colon = what.find(": ");
+      if (colon != std::string::npos) what = what.substr(colon + 2);
+      throw Error("invalid JSON: " + what, SourceLocation{at.file, at.line, static_cast<int>(e.byte), ""});
+    } catch (const Json::out_of_range& e) {  // a number beyond double, e.g. 1e400
+      const std::string what = e.what();
+      const size_t open = what.find('\'');
+      const size_t close = what.rfind('\'');
+      const std::string number = open < close ? what.substr(open + 1, close - open - 1) : "";
+      const size_t col = number.empty() ? std::string_view::npos : line.find(number);
+      throw Error(
+          "invalid JSON: number " + number + " is out of range (a double holds at most about 1.8e308)",
+          SourceLocation{at.file, at.line, col == std::string_view::npos ? 0 : static_cast<int>(col) + 1,
+                         ""});
     }
     at.fail("", "invalid JSON");
+  }
+  if (duplicates.found) {
+    at.fail(find_duplicate_key(line).pointer,
+            "duplicate key \"" + duplicates.key() + "\" (a key may appear only once in an object)");
   }
   return j;
 }
