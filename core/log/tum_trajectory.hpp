@@ -21,8 +21,9 @@ struct StampedPose {
 // "t x y 0 0 0 qz qw" with 9 decimals for t and the quaternion, 6 for metres (micrometres).
 [[nodiscard]] std::string to_tum_line(double t_s, const Pose2& pose);
 
-// Reads a TUM file; errors name the file and line. A non-planar quaternion is read by its
-// yaw (rotation about z). z is ignored.
+// Reads a TUM file; errors name the file, the line and the field: exactly 8 finite numbers a
+// line, a non-zero quaternion, timestamps that do not go backwards. A non-planar quaternion is
+// read by its yaw (rotation about z). z is ignored.
 [[nodiscard]] std::vector<StampedPose> read_tum(const std::filesystem::path& path);
 
 // Streams a TUM file, put in place atomically by close().
