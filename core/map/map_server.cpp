@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -56,6 +57,15 @@ MapServerParams load_map_server_yaml(const std::filesystem::path& yaml_path) {
     throw Error("invalid YAML: " + e.msg, {file, e.mark.line + 1, e.mark.column + 1});
   }
   if (!root.IsMap()) throw Error("expected a YAML mapping with image, resolution and origin", {file});
+  // yaml-cpp keeps the first of two equal keys; map_server (and a reader of the file) may see
+  // the second one, so a repeated key is an error rather than a guess.
+  std::set<std::string> keys;
+  for (const auto& entry : root) {
+    if (entry.first.IsScalar() && !keys.insert(entry.first.Scalar()).second) {
+      throw Error("duplicate key '" + entry.first.Scalar() + "' (a key may appear only once)",
+                  {file, entry.first.Mark().line + 1});
+    }
+  }
   for (const char* key : {"image", "resolution", "origin"}) {
     if (!root[key]) throw Error(std::string("missing required key '") + key + "'", {file});
   }
@@ -90,7 +100,17 @@ MapServerParams load_map_server_yaml(const std::filesystem::path& yaml_path) {
       throw Error(e.message(), {file, root["mode"].Mark().line + 1});
     }
   }
-  validate_map_server_params(p, file);
+  try {
+    validate_map_server_params(p, file);
+  } catch (const Error& e) {
+    // Name the line of the key the message is about (its first word, or a threshold).
+    const std::string& m = e.message();
+    const char* key = m.rfind("resolution", 0) == 0 ? "resolution"
+                      : m.rfind("origin", 0) == 0   ? "origin"
+                      : root["occupied_thresh"]     ? "occupied_thresh"
+                                                    : "free_thresh";
+    throw Error(m, {file, root[key] ? root[key].Mark().line + 1 : 0});
+  }
   return p;
 }
 

@@ -191,7 +191,11 @@ SemanticMap parse_semantic_map(std::string_view text, const std::filesystem::pat
                                const LoadOptions& options) {
   const std::string name = file.string();
   Json doc = parse_json(text, name);
-  migrate_semantic_map_json(doc, name);
+  try {
+    migrate_semantic_map_json(doc, name);
+  } catch (const Error& e) {
+    throw Error(e.message(), {name, JsonLineIndex(text).line_of(e.where().pointer), 0, e.where().pointer});
+  }
   require_schema(doc, kSchema, name, text);
   SemanticMap map;
   const JsonLineIndex lines(text);
