@@ -1,6 +1,7 @@
 #include "core/localization/room_classifier.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "core/common/atomic_write.hpp"
@@ -73,6 +74,13 @@ RoomClassifier parse_room_classifier(std::string_view text, const std::string& f
     }
     s.category = static_cast<int>(it - c.categories.begin());
     s.counts = samples[i]["counts"].get<std::vector<float>>();
+    for (size_t n = 0; n < s.counts.size(); ++n) {
+      if (!std::isfinite(s.counts[n])) {  // a double beyond float's 3.4e38 becomes inf
+        const std::string at = pointer + "/counts/" + std::to_string(n);
+        throw Error("count " + samples[i]["counts"][n].dump() + " is beyond the range of a float (3.4e38)",
+                    {file, lines.line_of(at), 0, at});
+      }
+    }
     if (s.counts.size() != c.classes.size()) {
       throw Error("\"counts\" must have one entry per class (" + std::to_string(c.classes.size()) + ")",
                   {file, lines.line_of(pointer + "/counts"), 0, pointer + "/counts"});
