@@ -68,6 +68,8 @@ CadDrawing read_cad_drawing(const std::filesystem::path& path) {
                 {path.string()});
   }
   std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw Error("is a folder, expected a drawing file", {path.string()});
   if (!std::filesystem::is_regular_file(path, ec)) throw Error("no such drawing file", {path.string()});
   if (format == "DWG") check_dwg_version(path);
 #ifdef FLOORCUE_HAVE_GDAL

@@ -108,7 +108,10 @@ DatasetPtr open_vector(const std::filesystem::path& path, const char* driver, co
                                   nullptr, nullptr));
   if (!ds) {
     const std::string why = errors.summary();
-    throw Error("cannot read the " + what + (why.empty() ? "" : ": GDAL says: " + why), {path.string()});
+    throw Error("cannot read the " + what +
+                    (why.empty() ? ": GDAL does not recognise the file as one (empty or not a drawing?)"
+                                 : ": GDAL says: " + why),
+                {path.string()});
   }
   return ds;
 }
