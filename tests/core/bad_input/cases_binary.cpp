@@ -83,7 +83,8 @@ std::string level(const LevelFields& f) {
   for (int i = 0; i < 3; ++i) put<uint64_t>(out, 0);
   put<uint32_t>(out, f.footprint_count);
   put<uint32_t>(out, f.band_count);
-  for (int i = 0; i < std::min(f.width * f.height, 16); ++i) put<uint32_t>(out, 0);
+  for (int i = 0; i < static_cast<int>(std::min<int64_t>(int64_t{f.width} * f.height, 16)); ++i)
+    put<uint32_t>(out, 0);
   return out;
 }
 
