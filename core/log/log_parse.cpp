@@ -51,10 +51,12 @@ int integer(const Json& obj, std::string_view key, const std::string& pointer, c
     at.fail(child(pointer, key),
             "field \"" + std::string(key) + "\" must be an integer, not " + type_name(v));
   }
-  const auto value = v.get<int64_t>();
-  if (value < 0 || value > 100'000'000) {
+  // An unsigned value above INT64_MAX (2^64 - 1) would read as negative: compare it unsigned.
+  const bool too_big = v.is_number_unsigned() && v.get<uint64_t>() > 100'000'000U;
+  const auto value = too_big ? int64_t{0} : v.get<int64_t>();
+  if (too_big || value < 0 || value > 100'000'000) {
     at.fail(child(pointer, key),
-            "field \"" + std::string(key) + "\" is out of range: " + std::to_string(value));
+            "field \"" + std::string(key) + "\" is out of range 0..100000000: " + v.dump());
   }
   return static_cast<int>(value);
 }
@@ -90,8 +92,40 @@ const Json& object_at(const Json& v, const std::string& pointer, const Place& at
   return v;
 }
 
+// Notes the first key that appears twice in one object (nlohmann would keep the last).
+class DuplicateKeys {
+ public:
+  bool operator()(int depth, Json::parse_event_t event, Json& parsed) {
+    const auto d = static_cast<size_t>(depth);
+    if (event == Json::parse_event_t::object_start) {
+      if (seen_.size() <= d + 1) seen_.resize(d + 2);
+      seen_[d + 1].clear();
+    } else if (event == Json::parse_event_t::key && !found) {
+      if (seen_.size() <= d) seen_.resize(d + 1);
+      auto& keys = seen_[d];
+      const auto& key = parsed.get_ref<const std::string&>();
+      found = std::find(keys.begin(), keys.end(), key) != keys.end();
+      if (found) key_ = key;
+      keys.push_back(key);
+    }
+    return true;
+  }
+  bool found = false;
+  [[nodiscard]] const std::string& key() const { return key_; }
+
+ private:
+  std::vector<std::vector<std::string>> seen_;  // keys of the open object at each depth
+  std::string key_;
+};
+
 Json parse_line_json(std::string_view line, const Place& at) {
-  Json j = Json::parse(line.begin(), line.end(), nullptr, /*allow_exceptions=*/false);
+  DuplicateKeys duplicates;
+  Json j = Json::parse(
+      line.begin(), line.end(),
+      [&duplicates](int depth, Json::parse_event_t event, Json& parsed) {
+        return duplicates(depth, event, parsed);
+      },
+      /*allow_exceptions=*/false);
   if (j.is_discarded()) {
     // Re-parse with exceptions to learn where (only on the error path).
     try {
@@ -101,6 +135,10 @@ Json parse_line_json(std::string_view line, const Place& at) {
       throw json_syntax_error(e, line, at.file, at.line);
     }
     at.fail("", "invalid JSON");
+  }
+  if (duplicates.found) {
+    at.fail(find_duplicate_key(line).pointer,
+            "duplicate key \"" + duplicates.key() + "\" (a key may appear only once in an object)");
   }
   return j;
 }

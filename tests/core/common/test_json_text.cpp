@@ -57,7 +57,7 @@ TEST(ParseJson, ANumberTooLargeForADoubleIsAnErrorAtItsPlace) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()),
-              "f.json:3:5: invalid JSON: number overflow parsing '-1e400' (larger than a double can hold)");
+              "f.json:3:5: invalid JSON: number -1e400 is out of range (a double holds at most about 1.8e308)");
   }
 }
 

@@ -149,8 +149,7 @@ TEST(LogReader, RejectsBadHeadersAndBadJson) {
   // A number too large for a double is nlohmann's out_of_range, not a parse error: once it
   // escaped the reader as an unexpected exception (the same bug fuzz_configs found in parse_json).
   EXPECT_NE(error_of(R"({"type":"odom","t":0,"pose":[1e999,0,0]})")
-                .find("log.jsonl:2:30: invalid JSON: number overflow parsing '1e999' (larger than a double "
-                      "can hold)"),
+                .find("log.jsonl:2:30: invalid JSON: number 1e999 is out of range"),
             std::string::npos)
       << error_of(R"({"type":"odom","t":0,"pose":[1e999,0,0]})");
 }
