@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/common/error.hpp"
+#include "core/common/json_duplicates.hpp"
 
 namespace floorcue {
 
@@ -52,34 +53,6 @@ void check_depth(std::string_view text, const std::string& file) {
     }
   }
 }
-
-// nlohmann reports a number beyond double ("1e400") as out_of_range.406 without a position:
-// find the number in the text to name its line and column.
-// Rejects duplicate keys while parsing (nlohmann's callback sees every key).
-class DuplicateKeyChecker {
- public:
-  bool operator()(int depth, nlohmann::ordered_json::parse_event_t event, nlohmann::ordered_json& parsed) {
-    using Event = nlohmann::ordered_json::parse_event_t;
-    const auto d = static_cast<size_t>(depth);
-    if (event == Event::object_start) {
-      if (keys_.size() <= d + 1) keys_.resize(d + 2);
-      keys_[d + 1].clear();
-    } else if (event == Event::key) {
-      if (keys_.size() <= d) keys_.resize(d + 1);
-      const std::string& key = parsed.get_ref<const std::string&>();
-      if (!keys_[d].insert(key).second && !found_) {
-        found_ = true;
-        duplicate_ = key;
-      }
-    }
-    return true;
-  }
-  bool found_ = false;  // a key may be "", so the flag and not an empty duplicate_ says it
-  std::string duplicate_;
-
- private:
-  std::vector<std::set<std::string>> keys_;
-};
 
 bool is_scalar(const nlohmann::ordered_json& j) { return !j.is_structured(); }
 
@@ -314,7 +287,7 @@ Error json_syntax_error(const nlohmann::json::exception& e, std::string_view tex
 
 nlohmann::ordered_json parse_json(std::string_view text, const std::string& file) {
   check_depth(text, file);
-  DuplicateKeyChecker checker;
+  DuplicateKeyChecker<nlohmann::ordered_json> checker;
   nlohmann::ordered_json doc;
   try {
     doc = nlohmann::ordered_json::parse(
@@ -325,9 +298,9 @@ nlohmann::ordered_json parse_json(std::string_view text, const std::string& file
   } catch (const nlohmann::json::exception& e) {
     throw json_syntax_error(e, text, file);
   }
-  if (checker.found_) {
+  if (checker.found()) {
     const DuplicateKey where = find_duplicate_key(text);
-    throw Error("duplicate key \"" + checker.duplicate_ + "\" (a key may appear only once in an object)",
+    throw Error("duplicate key \"" + checker.key() + "\" (a key may appear only once in an object)",
                 {file, where.line, 0, where.pointer});
   }
   return doc;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.hpp"
+#include "core/common/json_duplicates.hpp"
 #include "core/common/json_text.hpp"
 
 namespace floorcue {
@@ -92,34 +93,8 @@ const Json& object_at(const Json& v, const std::string& pointer, const Place& at
   return v;
 }
 
-// Notes the first key that appears twice in one object (nlohmann would keep the last).
-class DuplicateKeys {
- public:
-  bool operator()(int depth, Json::parse_event_t event, Json& parsed) {
-    const auto d = static_cast<size_t>(depth);
-    if (event == Json::parse_event_t::object_start) {
-      if (seen_.size() <= d + 1) seen_.resize(d + 2);
-      seen_[d + 1].clear();
-    } else if (event == Json::parse_event_t::key && !found) {
-      if (seen_.size() <= d) seen_.resize(d + 1);
-      auto& keys = seen_[d];
-      const auto& key = parsed.get_ref<const std::string&>();
-      found = std::find(keys.begin(), keys.end(), key) != keys.end();
-      if (found) key_ = key;
-      keys.push_back(key);
-    }
-    return true;
-  }
-  bool found = false;
-  [[nodiscard]] const std::string& key() const { return key_; }
-
- private:
-  std::vector<std::vector<std::string>> seen_;  // keys of the open object at each depth
-  std::string key_;
-};
-
 Json parse_line_json(std::string_view line, const Place& at) {
-  DuplicateKeys duplicates;
+  DuplicateKeyChecker<Json> duplicates;
   Json j = Json::parse(
       line.begin(), line.end(),
       [&duplicates](int depth, Json::parse_event_t event, Json& parsed) {
@@ -136,7 +111,7 @@ Json parse_line_json(std::string_view line, const Place& at) {
     }
     at.fail("", "invalid JSON");
   }
-  if (duplicates.found) {
+  if (duplicates.found()) {
     at.fail(find_duplicate_key(line).pointer,
             "duplicate key \"" + duplicates.key() + "\" (a key may appear only once in an object)");
   }
