@@ -11,6 +11,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/map_input.hpp"
+#include "cli/triple.hpp"
 #include "core/common/error.hpp"
 #include "core/eval/log_truth.hpp"
 #include "core/eval/report.hpp"
@@ -140,6 +141,11 @@ void add_evaluation_flags(CLI::App& sub, EvaluationFlags& f, bool with_seed) {
   sub.add_option("--rooms", f.rooms,
                  "Room classifier for hmcl, hsmcl (default: trained on the other logs, leave-one-log-out)");
   sub.add_option("--level", f.level, "Level id the logs were recorded on (default: the first)");
+  f.track_opt = sub.add_option("--track", f.track,
+                               "Track instead of localizing globally: start every run around its log's first "
+                               "ground-truth pose, with this SX,SY,SYAW std (e.g. 0.2,0.2,0.1)")
+                    ->expected(0, 1)
+                    ->default_str("0.2,0.2,0.1");
   sub.add_flag("-q,--quiet", f.quiet, "No progress or notes on stderr");
 }
 
@@ -156,6 +162,9 @@ EvaluationOptions evaluation_options(const EvaluationFlags& f, const SemanticMap
   o.threads = f.threads;
   if (!f.rooms.empty()) o.rooms = f.rooms;
   o.level = level_index(map, f.level);
+  if (f.track_opt != nullptr && f.track_opt->count() > 0) {
+    o.track_std = parse_triple(f.track.empty() ? "0.2,0.2,0.1" : f.track, "--track");
+  }
   o.runs_dir = runs_dir;
   if (!f.quiet) {
     auto counter = std::make_shared<ProgressCounter>(::isatty(STDERR_FILENO) != 0);

@@ -21,6 +21,8 @@ struct EvaluationFlags {
   std::string rooms;
   std::string level;
   bool quiet = false;
+  std::string track;  // --track SX,SY,SYAW
+  CLI::Option* track_opt = nullptr;
   CLI::Option* particles_opt = nullptr;  // given: overrides the config file
   CLI::Option* seed_opt = nullptr;
 };

@@ -13,6 +13,7 @@
 #include "cli/commands.hpp"
 #include "cli/map_input.hpp"
 #include "cli/progress_bar.hpp"
+#include "cli/triple.hpp"
 #include "core/common/error.hpp"
 #include "core/localization/localization_map.hpp"
 #include "core/localization/replay.hpp"
@@ -46,17 +47,6 @@ struct LocalizeOptions {
   CLI::Option* seed_opt = nullptr;
   CLI::Option* threads_opt = nullptr;
 };
-
-Pose2 parse_triple(const std::string& text, const char* option) {
-  std::istringstream in(text);
-  double v[3];
-  char comma = 0;
-  if (!(in >> v[0] >> comma) || comma != ',' || !(in >> v[1] >> comma) || comma != ',' || !(in >> v[2]) ||
-      !(in >> std::ws).eof() || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) {
-    throw Error(std::string(option) + " expects three numbers A,B,C, not \"" + text + "\"");
-  }
-  return {v[0], v[1], v[2]};
-}
 
 LocalizerConfig make_config(const LocalizeOptions& o) {
   LocalizerConfig c = o.config.empty() ? LocalizerConfig{} : load_localizer_config(o.config);
@@ -95,6 +85,10 @@ void print_summary(const ReplaySummary& s, const Localizer& loc, const LocalizeO
   std::printf("wall time:       %.3f s (%.1fx real time)\n", s.wall_s, s.real_time_factor());
   std::printf("updates:         %zu lidar, %zu semantic, %zu resamplings, %zu particles injected\n",
               st.lidar_updates, st.semantic_updates, st.resamplings, st.injected_particles);
+  if (st.particles_max > 0) {
+    std::printf("particles used:  %zu to %zu, %.0f on average over the corrections%s\n", st.particles_min,
+                st.particles_max, st.particles_mean(), loc.config().resampling.kld.enabled ? " (KLD-sampling)" : "");
+  }
   std::printf("initialisation:  %s\n",
               st.initialization.empty() ? "none (never initialised)" : st.initialization.c_str());
   if (st.unknown_class_detections > 0) {

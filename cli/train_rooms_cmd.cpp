@@ -42,6 +42,15 @@ int run_train_rooms(const TrainRoomsOptions& o) {
   for (const auto& [category, n] : report.samples_per_category)
     std::printf("  %-12s %zu samples\n", category.c_str(), n);
   std::printf("wrote %s (k = %d, %zu samples)\n", o.output.c_str(), classifier.k, classifier.samples.size());
+  const std::vector<std::string> untrained = classifier.untrained_categories();
+  if (!untrained.empty()) {
+    std::string list;
+    for (const std::string& c : untrained) list += (list.empty() ? "" : ", ") + c;
+    std::fprintf(stderr,
+                 "warning: no training frame in a room of category %s: the classifier can never infer %s; "
+                 "record a run through such rooms\n",
+                 list.c_str(), untrained.size() == 1 ? "it" : "them");
+  }
   return kExitOk;
 }
 

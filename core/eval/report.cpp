@@ -138,8 +138,9 @@ Json evaluation_json(const EvaluationResult& result, const std::filesystem::path
 namespace {
 
 void markdown_intro(std::ostringstream& out, const EvaluationResult& r) {
-  const std::string mode =
-      r.localizer.initial_pose ? "tracking from the config's initial pose" : "global localization";
+  const std::string mode = r.track_std              ? "tracking from each log's first ground-truth pose"
+                           : r.localizer.initial_pose ? "tracking from the config's initial pose"
+                                                      : "global localization";
   out << "# Localization evaluation\n\n"
       << "Map `" << r.map << "`, " << r.logs.size() << " log(s), " << r.runs << " run(s) per log and method, "
       << r.localizer.particles << " particles, seeds " << r.localizer.seed << ".."

@@ -122,6 +122,7 @@ void run_one(const Shared& s, EvaluatedRun& r) {
   config.method = r.method;
   config.seed = r.seed;
   config.threads = 1;  // the parallelism is across runs
+  if (s.options.track_std) config.initial_pose = InitialPose{log.truth.ground_truth.front().pose, *s.options.track_std};
   LogReader reader(log.path);
   Localizer localizer(s.map, s.options.level, reader.header(), config,
                       uses_semantics(r.method) ? s.visibility : nullptr,
@@ -213,6 +214,8 @@ EvaluationResult run_evaluation(const SemanticMap& map, const std::filesystem::p
   result.localizer = options.localizer;
   result.localizer.threads = 1;
   result.metrics = options.metrics;
+  result.track_std = options.track_std;
+  if (options.track_std) result.localizer.initial_pose.reset();
   result.logs = read_logs(logs);
 
   std::optional<BearingMasks> visibility;

@@ -27,6 +27,9 @@ struct EvaluationOptions {
   // other logs' ground truth (no log judged by a classifier trained on itself).
   std::optional<std::filesystem::path> rooms;
   MetricsConfig metrics;
+  // Tracking instead of global localization: every run starts around its log's first
+  // ground-truth pose with this std (x m, y m, yaw rad); the config's initial_pose is unused.
+  std::optional<Pose2> track_std;
   std::filesystem::path runs_dir;         // estimated trajectories go to <runs_dir>/<log>-<method>-<run>.tum
   std::filesystem::path visibility_file;  // visibility cache; "" = beside the map
   std::function<void(size_t done, size_t total)> on_progress;  // from worker threads, serialized
@@ -65,6 +68,7 @@ struct EvaluationResult {
   int runs = 0;
   LocalizerConfig localizer;
   MetricsConfig metrics;
+  std::optional<Pose2> track_std;  // as in EvaluationOptions
   std::vector<EvaluatedRun> results;  // ordered by log, method, run: the same on any thread count
 };
 

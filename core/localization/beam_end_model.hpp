@@ -12,11 +12,15 @@ namespace floorcue {
 
 struct BeamEndConfig {
   // sigma_obs of Eq. (1), metres. Table II's 6.0 is in map cells in the paper's code: 6 cells
-  // of 0.05 m = 0.3 m.
-  double sigma_obs_m = 0.3;
+  // of 0.05 m = 0.3 m. floorcue's default is 0.1 m: with the geometric mean over the beams
+  // (Eq. 6) a scan weighs like one beam, and 0.3 m cannot hold a cloud against real odometry
+  // (five real runs of ../shared/data/carmen, docs/localizer.md); `floorcue calibrate` fits it.
+  double sigma_obs_m = 0.1;
   // The distance transform is truncated at r_max, metres. Table II prints 15.0 m; the paper's
-  // code uses 15 cells = 0.75 m at 0.05 m per cell, which is what its results were made with.
-  double r_max_m = 0.75;
+  // code uses 15 cells = 0.75 m at 0.05 m per cell. floorcue's default is 0.45 m: a beam that
+  // hits something unmapped (people, exhibits) costs the same everywhere once it is r_max from
+  // every wall, and at 0.75 m such beams rewarded wrong poses near other walls (carmen fhw).
+  double r_max_m = 0.45;
   EdtObstacles obstacles = EdtObstacles::kBoundary;
 };
 

@@ -22,8 +22,20 @@ template <class... Ts>
 Overloaded(Ts...) -> Overloaded<Ts...>;
 
 MotionModel make_motion_model(const MotionSection& m) {
-  if (m.model == MotionModelKind::kDiffDrive) return MotionModel(DiffDriveMotionModel(m.diff_drive));
-  return MotionModel(OmniMotionModel(m.omni));
+  // The section's floor replaces the model's own.
+  const auto with_floor = [&](auto config) {
+    config.floor = m.floor;
+    return config;
+  };
+  switch (m.model) {
+    case MotionModelKind::kDiffDrive:
+      return MotionModel(DiffDriveMotionModel(with_floor(m.diff_drive)));
+    case MotionModelKind::kPaperOmni:
+      return MotionModel(PaperOmniMotionModel(with_floor(m.paper_omni)));
+    case MotionModelKind::kOmni:
+      break;
+  }
+  return MotionModel(OmniMotionModel(with_floor(m.omni)));
 }
 
 const Level& level_at(const SemanticMap& map, size_t index) {
@@ -118,8 +130,14 @@ void Localizer::correct(double t_s, UpdateKind kind, const Reweight& reweight) {
   } else if (kind == UpdateKind::kLidar) {
     update_recovery(mean_likelihood);
   }
-  const bool resampled = resample_if_needed();
+  // The estimate is the weighted posterior's, taken before resampling: resampling adds no
+  // information, and the particles it injects uniformly (recovery) would drag a mean across
+  // the map before any observation has weighed them.
   estimate_ = estimate_pose(particles_, config_.estimate, pool_.get());
+  const bool resampled = resample_if_needed();
+  stats_.particles_min = stats_.particles_min == 0 ? particles_.size() : std::min(stats_.particles_min, particles_.size());
+  stats_.particles_max = std::max(stats_.particles_max, particles_.size());
+  stats_.particles_sum += particles_.size();
   ++(kind == UpdateKind::kLidar ? stats_.lidar_updates : stats_.semantic_updates);
   if (on_update) on_update({t_s, kind, resampled});
 }
@@ -158,11 +176,23 @@ bool Localizer::resample_if_needed() {
   const bool augmented_wants = config_.recovery.mode == RecoveryMode::kAugmented && inject >= 0.01;
   if (neff >= config_.resampling.min_effective_fraction * static_cast<double>(n) && !augmented_wants)
     return false;
-  const auto injected = std::min(n, static_cast<size_t>(std::llround(inject * static_cast<double>(n))));
-  const std::vector<size_t> keep = low_variance_resample(particles_.weight, n - injected, rng_);
-  scratch_.resize(n);
+  // The new set's size: the configured count, or what KLD-sampling asks for the belief's spread.
+  const KldConfig& kld = config_.resampling.kld;
+  std::vector<size_t> keep;
+  size_t total = config_.particles;
+  if (kld.enabled) {
+    keep = kld_resample(particles_, kld, config_.particles, rng_);
+    total = keep.size();
+  }
+  const auto injected = std::min(total, static_cast<size_t>(std::llround(inject * static_cast<double>(total))));
+  if (kld.enabled) {
+    keep.resize(total - injected);  // the draws are in random order: a prefix is a sample too
+  } else {
+    keep = low_variance_resample(particles_.weight, total - injected, rng_);
+  }
+  scratch_.resize(total);
   for (size_t m = 0; m < keep.size(); ++m) scratch_.set_pose(m, particles_.pose(keep[m]));
-  for (size_t m = keep.size(); m < n; ++m) scratch_.set_pose(m, free_cells_.sample(rng_));
+  for (size_t m = keep.size(); m < total; ++m) scratch_.set_pose(m, free_cells_.sample(rng_));
   std::swap(particles_, scratch_);
   particles_.set_uniform_weights();
   ++stats_.resamplings;
@@ -268,6 +298,13 @@ void Localizer::flush_frame() {
     if (room_inference_->frames() >= config_.rooms.frames) initialize(frame.t_s);
   }
   if (!initialized_ || !semantic_ || frame.cues.empty()) return;
+  const Pose2 odom_now = last_odom_.value_or(Pose2{});
+  if (config_.semantic.gate_on_motion && had_semantic_update_ &&
+      !moved_enough(between(odom_at_last_semantic_, odom_now), config_.update)) {
+    return;
+  }
+  had_semantic_update_ = true;
+  odom_at_last_semantic_ = odom_now;
   correct(frame.t_s, UpdateKind::kSemantic,
           [&](size_t begin, size_t end) { semantic_->reweight(particles_, begin, end, frame.cues); });
 }
@@ -284,9 +321,14 @@ void Localizer::initialize(double t_s) {
   CellSampler rooms;
   if (d.confident) rooms = CellSampler::free_cells_in_category(grid_, level_, d.category);
   if (!rooms.empty()) {
-    init_from_sampler(particles_, config_.particles, rooms, rng_);
+    // A mixture: most particles in the category's rooms, the rest uniform (a wrong category
+    // is then not a dead end).
+    const double share = std::clamp(config_.rooms.uniform_fraction, 0.0, 1.0);
+    const auto uniform = static_cast<size_t>(std::llround(share * static_cast<double>(config_.particles)));
+    init_from_mixture(particles_, config_.particles, rooms, free_cells_, uniform, rng_);
     stats_.initialization = "rooms of category \"" + d.category + "\" (p = " + std::to_string(d.probability) +
-                            ", " + std::to_string(d.frames) + " frames)";
+                            ", " + std::to_string(d.frames) + " frames), " + std::to_string(uniform) +
+                            " particles uniform";
   } else {
     init_from_sampler(particles_, config_.particles, free_cells_, rng_);
     stats_.initialization = d.frames == 0 ? "global (no detection frame to classify)"
@@ -295,6 +337,9 @@ void Localizer::initialize(double t_s) {
                                       "\" p = " + std::to_string(d.probability) + ")"
                                 : "global (no free cell in a room of category \"" + d.category + "\")";
   }
+  std::string untrained;
+  for (const std::string& c : rooms_->untrained_categories()) untrained += (untrained.empty() ? "" : ", ") + c;
+  if (!untrained.empty()) stats_.initialization += "; the classifier was never trained on: " + untrained;
   initialized_ = true;
   stats_.initialized_t_s = t_s;
   chunk_ = applied_ = Pose2{};

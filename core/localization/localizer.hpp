@@ -42,6 +42,15 @@ struct LocalizerStats {
   size_t injected_particles = 0;
   size_t reinitializations = 0;  // every particle had weight 0: restarted globally
   size_t unknown_class_detections = 0;
+  // Particles after each correction (they vary with KLD-sampling): least, most, and the sum
+  // over the lidar_updates + semantic_updates corrections.
+  size_t particles_min = 0;
+  size_t particles_max = 0;
+  size_t particles_sum = 0;
+  [[nodiscard]] double particles_mean() const {
+    const size_t n = lidar_updates + semantic_updates;
+    return n == 0 ? 0.0 : static_cast<double>(particles_sum) / static_cast<double>(n);
+  }
   std::string initialization;    // how the particles were first drawn
   std::optional<double> initialized_t_s;
 };
@@ -126,6 +135,8 @@ class Localizer {
   uint64_t noise_draws_ = 0;
   Pose2 odom_at_last_lidar_;
   bool had_lidar_update_ = false;
+  Pose2 odom_at_last_semantic_;
+  bool had_semantic_update_ = false;
 
   std::optional<DetectionFrame> pending_frame_;
   struct TimedCone {

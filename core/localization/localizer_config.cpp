@@ -23,17 +23,38 @@ const Json& section(const Json& j, const char* key) {
   return it == j.end() ? kEmpty : *it;
 }
 
-void read_motion(const Json& m, MotionSection& out) {
-  if (const auto it = m.find("model"); it != m.end()) {
-    out.model = it->get<std::string>() == "diff_drive" ? MotionModelKind::kDiffDrive : MotionModelKind::kOmni;
-  }
+void read_floor(const Json& m, MotionNoiseFloor& out) {
+  if (const auto it = m.find("noise_floor"); it != m.end()) out = {(*it)[0].get<double>(), (*it)[1].get<double>()};
+}
+
+void read_motion(const Json& m, MotionSection& out, std::string_view text, const std::string& file) {
+  if (const auto it = m.find("model"); it != m.end()) out.model = motion_model_from_string(it->get<std::string>());
   if (const auto it = m.find("sigma_odom"); it != m.end()) {
-    out.omni = {(*it)[0].get<double>(), (*it)[1].get<double>(), (*it)[2].get<double>()};
+    out.paper_omni.sigma_forward = (*it)[0].get<double>();
+    out.paper_omni.sigma_side = (*it)[1].get<double>();
+    out.paper_omni.sigma_yaw = (*it)[2].get<double>();
   }
   if (const auto it = m.find("alphas"); it != m.end()) {
-    out.diff_drive = {(*it)[0].get<double>(), (*it)[1].get<double>(), (*it)[2].get<double>(),
-                      (*it)[3].get<double>()};
+    // The model's own alphas: 5 for omni (nav2 AMCL's), 4 for diff_drive; omni_paper has none.
+    const size_t expected = out.model == MotionModelKind::kOmni ? 5 : out.model == MotionModelKind::kDiffDrive ? 4 : 0;
+    if (it->size() != expected) {
+      const std::string pointer = "/motion/alphas";
+      throw Error(std::string("motion model \"") + to_string(out.model) + "\" takes " +
+                      (expected == 0 ? std::string("no alphas (it uses sigma_odom)")
+                                     : std::to_string(expected) + " alphas") +
+                      ", not " + std::to_string(it->size()),
+                  {file, JsonLineIndex(text).line_of(pointer), 0, pointer});
+    }
+    const auto a = [&](size_t i) { return (*it)[i].get<double>(); };
+    if (out.model == MotionModelKind::kOmni) {
+      out.omni.alpha1 = a(0), out.omni.alpha2 = a(1), out.omni.alpha3 = a(2), out.omni.alpha4 = a(3);
+      out.omni.alpha5 = a(4);
+    } else {
+      out.diff_drive.alpha1 = a(0), out.diff_drive.alpha2 = a(1), out.diff_drive.alpha3 = a(2);
+      out.diff_drive.alpha4 = a(3);
+    }
   }
+  read_floor(m, out.floor);
 }
 
 void read_lidar(const Json& l, LidarSection& out) {
@@ -58,6 +79,8 @@ void read_semantic(const Json& s, SemanticSection& out) {
   }
   read(s, "visibility_bins", out.visibility_bins);
   read(s, "rays_per_bin", out.rays_per_bin);
+  read(s, "outlier_probability", out.model.outlier_probability);
+  read(s, "gate_on_motion", out.gate_on_motion);
 }
 
 void read_recovery(const Json& r, RecoverySection& out) {
@@ -75,7 +98,42 @@ void read_recovery(const Json& r, RecoverySection& out) {
 
 Json triple(double a, double b, double c) { return Json::array({a, b, c}); }
 
+Json motion_json(const MotionSection& m) {
+  Json j;
+  j["model"] = to_string(m.model);
+  if (m.model == MotionModelKind::kOmni) {
+    const OmniMotionConfig& o = m.omni;
+    j["alphas"] = Json::array({o.alpha1, o.alpha2, o.alpha3, o.alpha4, o.alpha5});
+  } else if (m.model == MotionModelKind::kDiffDrive) {
+    const DiffDriveMotionConfig& d = m.diff_drive;
+    j["alphas"] = Json::array({d.alpha1, d.alpha2, d.alpha3, d.alpha4});
+  }
+  const PaperOmniMotionConfig& p = m.paper_omni;
+  j["sigma_odom"] = triple(p.sigma_forward, p.sigma_side, p.sigma_yaw);
+  j["noise_floor"] = Json::array({m.floor.translation_m, m.floor.rotation_rad});
+  return j;
+}
+
 }  // namespace
+
+const char* to_string(MotionModelKind kind) {
+  switch (kind) {
+    case MotionModelKind::kOmni:
+      return "omni";
+    case MotionModelKind::kPaperOmni:
+      return "omni_paper";
+    case MotionModelKind::kDiffDrive:
+      return "diff_drive";
+  }
+  return "?";
+}
+
+MotionModelKind motion_model_from_string(const std::string& name) {
+  for (MotionModelKind k : {MotionModelKind::kOmni, MotionModelKind::kPaperOmni, MotionModelKind::kDiffDrive}) {
+    if (name == to_string(k)) return k;
+  }
+  throw Error("unknown motion model \"" + name + "\" (expected omni, omni_paper or diff_drive)");
+}
 
 const char* to_string(Method method) {
   switch (method) {
@@ -106,7 +164,7 @@ LocalizerConfig parse_localizer_config(std::string_view text, const std::string&
   read(j, "particles", c.particles);
   read(j, "seed", c.seed);
   read(j, "threads", c.threads);
-  read_motion(section(j, "motion"), c.motion);
+  read_motion(section(j, "motion"), c.motion, text, file);
   read(section(j, "update"), "min_distance_m", c.update.min_distance_m);
   read(section(j, "update"), "min_rotation_rad", c.update.min_rotation_rad);
   read_lidar(section(j, "lidar"), c.lidar);
@@ -118,11 +176,19 @@ LocalizerConfig parse_localizer_config(std::string_view text, const std::string&
                 {file, JsonLineIndex(text).line_of(pointer), 0, pointer});
   }
   read(section(j, "resampling"), "min_effective_fraction", c.resampling.min_effective_fraction);
+  const Json& kld = section(section(j, "resampling"), "kld");
+  read(kld, "enabled", c.resampling.kld.enabled);
+  read(kld, "epsilon", c.resampling.kld.epsilon);
+  read(kld, "z", c.resampling.kld.z);
+  read(kld, "bin_xy_m", c.resampling.kld.bin_xy_m);
+  read(kld, "bin_yaw_rad", c.resampling.kld.bin_yaw_rad);
+  read(kld, "min_particles", c.resampling.kld.min_particles);
   read_recovery(section(j, "recovery"), c.recovery);
   const Json& rooms = section(j, "rooms");
   read(rooms, "frames", c.rooms.frames);
   read(rooms, "max_wait_s", c.rooms.max_wait_s);
   read(rooms, "min_probability", c.rooms.min_probability);
+  read(rooms, "uniform_fraction", c.rooms.uniform_fraction);
   read(section(j, "estimate"), "converged_xy_std_m", c.estimate.converged_xy_std_m);
   read(section(j, "estimate"), "converged_yaw_std_rad", c.estimate.converged_yaw_std_rad);
   read(j, "free_space_only", c.free_space_only);
@@ -148,11 +214,7 @@ Json to_json(const LocalizerConfig& c) {
   j["particles"] = c.particles;
   j["seed"] = c.seed;
   j["threads"] = c.threads;
-  const auto& o = c.motion.omni;
-  const auto& a = c.motion.diff_drive;
-  j["motion"] = {{"model", c.motion.model == MotionModelKind::kOmni ? "omni" : "diff_drive"},
-                 {"sigma_odom", triple(o.sigma_forward, o.sigma_side, o.sigma_yaw)},
-                 {"alphas", Json::array({a.alpha1, a.alpha2, a.alpha3, a.alpha4})}};
+  j["motion"] = motion_json(c.motion);
   j["update"] = {{"min_distance_m", c.update.min_distance_m},
                  {"min_rotation_rad", c.update.min_rotation_rad}};
   j["lidar"] = {
@@ -169,8 +231,18 @@ Json to_json(const LocalizerConfig& c) {
                    {"default_confidence_threshold", c.semantic.detections.default_confidence_threshold},
                    {"confidence_thresholds", thresholds},
                    {"visibility_bins", c.semantic.visibility_bins},
-                   {"rays_per_bin", c.semantic.rays_per_bin}};
-  j["resampling"] = {{"min_effective_fraction", c.resampling.min_effective_fraction}};
+                   {"rays_per_bin", c.semantic.rays_per_bin},
+                   {"outlier_probability", c.semantic.model.outlier_probability},
+                   {"gate_on_motion", c.semantic.gate_on_motion}};
+  const KldConfig& kld = c.resampling.kld;
+  j["resampling"] = {{"min_effective_fraction", c.resampling.min_effective_fraction},
+                     {"kld",
+                      {{"enabled", kld.enabled},
+                       {"epsilon", kld.epsilon},
+                       {"z", kld.z},
+                       {"bin_xy_m", kld.bin_xy_m},
+                       {"bin_yaw_rad", kld.bin_yaw_rad},
+                       {"min_particles", kld.min_particles}}}};
   const char* mode = c.recovery.mode == RecoveryMode::kNone    ? "none"
                      : c.recovery.mode == RecoveryMode::kFixed ? "fixed"
                                                                : "augmented";
@@ -181,7 +253,8 @@ Json to_json(const LocalizerConfig& c) {
                    {"max_fraction", c.recovery.max_fraction}};
   j["rooms"] = {{"frames", c.rooms.frames},
                 {"max_wait_s", c.rooms.max_wait_s},
-                {"min_probability", c.rooms.min_probability}};
+                {"min_probability", c.rooms.min_probability},
+                {"uniform_fraction", c.rooms.uniform_fraction}};
   j["estimate"] = {{"converged_xy_std_m", c.estimate.converged_xy_std_m},
                    {"converged_yaw_std_rad", c.estimate.converged_yaw_std_rad}};
   j["free_space_only"] = c.free_space_only;

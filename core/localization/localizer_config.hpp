@@ -12,6 +12,7 @@
 #include "core/localization/detection_frame.hpp"
 #include "core/localization/motion_model.hpp"
 #include "core/localization/pose_estimate.hpp"
+#include "core/localization/resampling.hpp"
 #include "core/localization/semantic_model.hpp"
 #include "core/map/lidar_obstacles.hpp"
 
@@ -29,12 +30,21 @@ enum class Method {
 [[nodiscard]] inline bool uses_semantics(Method m) { return m == Method::kSmcl || m == Method::kHsmcl; }
 [[nodiscard]] inline bool uses_rooms(Method m) { return m == Method::kHmcl || m == Method::kHsmcl; }
 
-enum class MotionModelKind { kOmni, kDiffDrive };
+// omni: cross-coupled noise (nav2 AMCL, Beluga), the default; omni_paper: the paper's
+// per-component model (an ablation); diff_drive: Probabilistic Robotics' odometry model.
+enum class MotionModelKind { kOmni, kPaperOmni, kDiffDrive };
+[[nodiscard]] const char* to_string(MotionModelKind kind);
+[[nodiscard]] MotionModelKind motion_model_from_string(const std::string& name);  // Error if unknown
 
+// The noise floor is one setting for every model; it replaces the chosen model's own.
 struct MotionSection {
   MotionModelKind model = MotionModelKind::kOmni;  // the paper's robot is holonomic
   OmniMotionConfig omni;
+  PaperOmniMotionConfig paper_omni;
   DiffDriveMotionConfig diff_drive;
+  // 1 cm and 0.3 degrees per update: below what any real run of ../shared/data/carmen needed,
+  // enough that a cloud that has shrunk onto one pose can still follow a slip.
+  MotionNoiseFloor floor{0.01, 0.005};
 };
 
 // When the LiDAR model runs, and when motion noise is drawn (Table II).
@@ -62,11 +72,18 @@ struct SemanticSection {
   // class. The paper's code casts 1, so that an object narrower than the gap between two
   // rays (0.52 m at 3 m for 36 bins) is invisible from cells that see it (docs/localizer.md).
   int rays_per_bin = 3;
+  // Use a detection frame only when the robot moved d_xy or turned d_theta since the last
+  // semantic update (the first frame is always used), as the LiDAR update: four cameras at a
+  // few Hz see one view many times over, and its cues are not independent observations.
+  bool gate_on_motion = true;
 };
 
 struct ResamplingSection {
   // Resample when the effective sample size falls below this fraction of the particles.
   double min_effective_fraction = 0.5;
+  // KLD-sampling: the resampled set's size adapts to the belief's spread, between
+  // kld.min_particles and LocalizerConfig::particles.
+  KldConfig kld;
 };
 
 enum class RecoveryMode {
@@ -89,6 +106,9 @@ struct RoomsSection {
   int frames = 10;               // detection frames classified before initialising (the reference: 10)
   double max_wait_s = 10.0;      // initialise anyway after this long (uniform if no frame was seen)
   double min_probability = 0.5;  // below this mean probability the classifier is "unsure": uniform
+  // Never bet everything on one category: this share of the particles is drawn uniformly over
+  // the free space, the rest in the rooms of the inferred category.
+  double uniform_fraction = 0.1;
 };
 
 struct InitialPose {

@@ -60,8 +60,14 @@ Pose2 CellSampler::sample(Rng& rng) const {
 }
 
 void init_from_sampler(ParticleSet& particles, size_t n, const CellSampler& sampler, Rng& rng) {
+  init_from_mixture(particles, n, sampler, sampler, 0, rng);
+}
+
+void init_from_mixture(ParticleSet& particles, size_t n, const CellSampler& sampler, const CellSampler& other,
+                       size_t from_other, Rng& rng) {
   particles.resize(n);
-  for (size_t i = 0; i < n; ++i) particles.set_pose(i, sampler.sample(rng));
+  const size_t first = n - std::min(n, from_other);
+  for (size_t i = 0; i < n; ++i) particles.set_pose(i, (i < first ? sampler : other).sample(rng));
   particles.set_uniform_weights();
 }
 

@@ -38,6 +38,9 @@ class CellSampler {
 
 // n particles from `sampler`, uniform weights.
 void init_from_sampler(ParticleSet& particles, size_t n, const CellSampler& sampler, Rng& rng);
+// n particles, `from_other` of them from `other` and the rest from `sampler`, uniform weights.
+void init_from_mixture(ParticleSet& particles, size_t n, const CellSampler& sampler, const CellSampler& other,
+                       size_t from_other, Rng& rng);
 // n particles around `mean` with independent Gaussian noise of `stddev` (x, y, yaw),
 // uniform weights (tracking).
 void init_gaussian(ParticleSet& particles, size_t n, const Pose2& mean, const Pose2& stddev, Rng& rng);

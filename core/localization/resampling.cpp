@@ -1,5 +1,12 @@
 #include "core/localization/resampling.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_set>
+
+#include "core/localization/particle_set.hpp"
+
 namespace floorcue {
 
 double normalize_weights(std::vector<double>& weights) {
@@ -34,6 +41,48 @@ std::vector<size_t> low_variance_resample(const std::vector<double>& weights, si
       c += weights[i];
     }
     out.push_back(i);
+  }
+  return out;
+}
+
+}  // namespace floorcue
+
+namespace floorcue {
+
+size_t kld_sample_bound(size_t k, double epsilon, double z) {
+  if (k <= 1) return 0;
+  const double km1 = static_cast<double>(k - 1);
+  const double a = 2.0 / (9.0 * km1);
+  const double c = 1.0 - a + std::sqrt(a) * z;
+  return static_cast<size_t>(std::ceil(km1 / (2.0 * epsilon) * c * c * c));
+}
+
+std::vector<size_t> kld_resample(const ParticleSet& particles, const KldConfig& config, size_t max_count,
+                                 Rng& rng) {
+  std::vector<size_t> out;
+  const size_t n = particles.size();
+  if (n == 0 || max_count == 0) return out;
+  std::vector<double> cumulative(n);
+  double sum = 0.0;
+  for (size_t i = 0; i < n; ++i) cumulative[i] = sum += particles.weight[i];
+  const auto bin = [&](size_t i) {
+    // 21 bits each: bins of 0.5 m cover +-500 km, and yaw has at most 36 + 1 bins.
+    const auto q = [](double v, double size) {
+      return static_cast<uint64_t>(static_cast<int64_t>(std::floor(v / size)) & 0x1FFFFF);
+    };
+    return q(particles.x_m[i], config.bin_xy_m) << 42 | q(particles.y_m[i], config.bin_xy_m) << 21 |
+           q(particles.yaw_rad[i], config.bin_yaw_rad);
+  };
+  std::unordered_set<uint64_t> bins;
+  size_t limit = std::min(max_count, std::max<size_t>(config.min_particles, 1));
+  while (out.size() < limit) {
+    const double u = rng.uniform() * sum;
+    const size_t i = std::min<size_t>(
+        static_cast<size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), u) - cumulative.begin()), n - 1);
+    out.push_back(i);
+    if (bins.insert(bin(i)).second) {
+      limit = std::min(max_count, std::max(config.min_particles, kld_sample_bound(bins.size(), config.epsilon, config.z)));
+    }
   }
   return out;
 }

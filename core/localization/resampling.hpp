@@ -21,3 +21,32 @@ double normalize_weights(std::vector<double>& weights);
 [[nodiscard]] std::vector<size_t> low_variance_resample(const std::vector<double>& weights, size_t count, Rng& rng);
 
 }  // namespace floorcue
+
+namespace floorcue {
+
+struct ParticleSet;
+
+// KLD-sampling (Fox, "Adapting the sample size in particle filters through KLD-sampling",
+// IJRR 2003; nav2 AMCL's pf_resample_limit): the number of particles that bounds, with
+// probability 1 - delta, the K-L divergence between the sample-based and the true posterior
+// by epsilon, where k histogram bins of (x, y, yaw) are occupied. Many particles while the
+// belief is spread (global localization), few while tracking.
+struct KldConfig {
+  bool enabled = false;
+  double epsilon = 0.05;            // the K-L error bound (AMCL's pf_err)
+  double z = 2.326;                 // upper 1 - delta quantile of N(0, 1), delta = 0.01 (AMCL's pf_z = 0.99)
+  double bin_xy_m = 0.5;            // histogram bin size in x and y (AMCL: 0.5 m)
+  double bin_yaw_rad = 0.17453293;  // ... and yaw (AMCL: 10 degrees)
+  size_t min_particles = 500;       // never fewer (AMCL's min_particles); the most is the config's count
+};
+
+// Fox 2003, Eq. (11): n = (k - 1) / (2 epsilon) * (1 - 2 / (9 (k - 1)) + sqrt(2 / (9 (k - 1))) z)^3;
+// 0 for k <= 1.
+[[nodiscard]] size_t kld_sample_bound(size_t k, double epsilon, double z);
+
+// Draws indices into `particles` by their (normalised) weights one at a time until the count
+// reaches the bound of the bins occupied so far (and min_particles), or `max_count`.
+[[nodiscard]] std::vector<size_t> kld_resample(const ParticleSet& particles, const KldConfig& config,
+                                               size_t max_count, Rng& rng);
+
+}  // namespace floorcue

@@ -11,6 +11,18 @@
 
 namespace floorcue {
 
+std::vector<std::string> RoomClassifier::untrained_categories() const {
+  std::vector<bool> seen(categories.size(), false);
+  for (const Sample& s : samples) {
+    if (s.category >= 0 && static_cast<size_t>(s.category) < seen.size()) seen[static_cast<size_t>(s.category)] = true;
+  }
+  std::vector<std::string> out;
+  for (size_t c = 0; c < categories.size(); ++c) {
+    if (!seen[c]) out.push_back(categories[c]);
+  }
+  return out;
+}
+
 std::vector<double> RoomClassifier::probabilities(const std::vector<float>& counts) const {
   std::vector<double> p(categories.size(), 0.0);
   if (samples.empty() || k < 1) return p;

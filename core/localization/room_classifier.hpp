@@ -36,6 +36,9 @@ struct RoomClassifier {
   // the classifier does not know are dropped).
   [[nodiscard]] std::vector<float> features(const std::vector<std::string>& class_names,
                                             const std::vector<float>& counts) const;
+  // The categories no sample has: the classifier can never infer them, so a robot starting
+  // in such a room is found only by the uniform share of the hierarchical initialisation.
+  [[nodiscard]] std::vector<std::string> untrained_categories() const;
   friend bool operator==(const RoomClassifier&, const RoomClassifier&) = default;
 };
 

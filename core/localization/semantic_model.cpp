@@ -1,5 +1,6 @@
 #include "core/localization/semantic_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -15,11 +16,26 @@ SemanticModel::SemanticModel(const BearingMasks& masks, const OccupancyGrid& gri
       origin_x_m_(grid.origin_m().x()),
       origin_y_m_(grid.origin_m().y()),
       cells_per_m_(1.0 / grid.resolution_m_per_px()) {
+  const double e = config_.outlier_probability;
+  if (!(e >= 0.0 && e < 1.0)) throw Error("semantic.outlier_probability must be in [0, 1)");
+  const auto log_p = [e](double d) { return e == 0.0 ? -d : std::log((1.0 - e) * std::exp(-d) + e); };
+  for (int i = 0; i < kLogTableSize; ++i) {
+    const double c = -1.0 + 2.0 * i / (kLogTableSize - 1);
+    log_p_.push_back(log_p(1.0 - c));
+  }
+  log_p_not_visible_ = log_p(config_.not_visible_distance);
   if (masks.width_px() != width_ || masks.height_px() != height_) {
     throw Error("the visibility map (" + std::to_string(masks.width_px()) + " x " +
                 std::to_string(masks.height_px()) + " cells) does not match the floor plan (" +
                 std::to_string(width_) + " x " + std::to_string(height_) + ")");
   }
+}
+
+double SemanticModel::log_likelihood_of_cosine(float cosine) const {
+  const double f = (static_cast<double>(std::clamp(cosine, -1.0F, 1.0F)) + 1.0) * 0.5 * (kLogTableSize - 1);
+  const int k = std::min(static_cast<int>(f), kLogTableSize - 2);
+  const double u = f - k;
+  return log_p_[static_cast<size_t>(k)] + u * (log_p_[static_cast<size_t>(k) + 1] - log_p_[static_cast<size_t>(k)]);
 }
 
 double SemanticModel::distance(const Pose2& pose, const SemanticCue& cue) const {
@@ -44,7 +60,7 @@ void SemanticModel::reweight(ParticleSet& particles, size_t begin, size_t end,
                              const std::vector<SemanticCue>& cues) const {
   const size_t k_cues = cues.size();
   if (k_cues == 0) return;
-  const double penalty = config_.not_visible_distance;
+  const double penalty = -log_p_not_visible_;
   const double inv_k = 1.0 / static_cast<double>(k_cues);
   // The masks of a particle's cell are a likely cache miss (the map is megabytes, particles
   // are scattered): ask for the cell a few particles ahead while this one is computed.
@@ -75,7 +91,7 @@ void SemanticModel::reweight(ParticleSet& particles, size_t begin, size_t end,
         const uint64_t mask = cell[cues[k].class_index];
         // World bearing theta + b^ as a fraction of a turn (both angles are in (-pi, pi]).
         const float cosine = masks_.best_cosine_at(mask, turn_of(yaw + cues[k].bearing_rad));
-        sum_d += mask == 0 ? penalty : 1.0 - static_cast<double>(cosine);  // Eq. (4)
+        sum_d += mask == 0 ? penalty : -log_likelihood_of_cosine(cosine);  // Eq. (4), (5)
       }
     }
     particles.weight[i] *= std::exp(-sum_d * inv_k);  // Eq. (5) and (6)

@@ -16,6 +16,11 @@ struct SemanticConfig {
   // distance whose visible range is [0, 1], i.e. its likelihood for a lone unseen cue is
   // exp(-10), which this default reproduces: 5 times the worst visible cue.
   double not_visible_distance = 10.0;
+  // A detector errs: it misses, confuses and imagines objects, and the map's rectangles are
+  // off by up to the paper's errors (Sec. III-B). Each cue's likelihood is a mixture of the
+  // paper's with this floor, p_k = (1 - outlier) exp(-d_k) + outlier, so that one wrong cue
+  // costs at most a factor 1 / outlier instead of exp(-10). 0 = the paper's model exactly.
+  double outlier_probability = 0.05;
 };
 
 // The semantic visibility model (paper Sec. III-D): for a cue with base-frame bearing b^ seen
@@ -24,12 +29,14 @@ struct SemanticConfig {
 //   p_S = exp(-d)                                                  (Eq. 5)
 // and the cues of one observation combine by the geometric mean (Eq. 6):
 //   p(z^S | x) = exp(-(1/K) sum_k d_k).
+// With SemanticConfig::outlier_probability e > 0 each p_S is (1 - e) exp(-d) + e and the
+// geometric mean is taken of those: exp((1/K) sum_k log p_k).
 class SemanticModel {
  public:
   // `masks` must cover `grid` cell for cell (Error otherwise); both must outlive the model.
   SemanticModel(const BearingMasks& masks, const OccupancyGrid& grid, SemanticConfig config);
 
-  // d of Eq. (4) for one cue, or the not-visible distance.
+  // d of Eq. (4) for one cue, or the not-visible distance (with outliers: -log p_k).
   [[nodiscard]] double distance(const Pose2& pose, const SemanticCue& cue) const;
   // Eq. (5) + (6); 1 for no cues.
   [[nodiscard]] double likelihood(const Pose2& pose, const std::vector<SemanticCue>& cues) const;
@@ -37,8 +44,15 @@ class SemanticModel {
   void reweight(ParticleSet& particles, size_t begin, size_t end, const std::vector<SemanticCue>& cues) const;
 
  private:
+  // log p_k as a function of the best cosine c in [-1, 1] (d = 1 - c), sampled at
+  // kLogTableSize points and interpolated linearly: exact when outlier_probability is 0.
+  static constexpr int kLogTableSize = 257;
+  [[nodiscard]] double log_likelihood_of_cosine(float cosine) const;
+
   const BearingMasks& masks_;
   SemanticConfig config_;
+  std::vector<double> log_p_;  // kLogTableSize entries
+  double log_p_not_visible_ = 0.0;
   int width_ = 0;
   int height_ = 0;
   double origin_x_m_ = 0.0;

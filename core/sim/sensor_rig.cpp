@@ -122,6 +122,14 @@ SensorRig parse_sensor_rig(std::string_view text, const std::string& file) {
     read(*it, "rotation_noise", rig.odometry.rotation_noise);
     read(*it, "scale_bias_sigma", rig.odometry.scale_bias_sigma);
     read(*it, "yaw_drift_rad_per_m", rig.odometry.yaw_drift_rad_per_m);
+    read(*it, "scale_ou_sigma", rig.odometry.scale_ou_sigma);
+    read(*it, "scale_ou_length_m", rig.odometry.scale_ou_length_m);
+    read(*it, "slip_ou_sigma", rig.odometry.slip_ou_sigma);
+    read(*it, "slip_ou_length_m", rig.odometry.slip_ou_length_m);
+    read(*it, "heading_ou_sigma_rad_per_m", rig.odometry.heading_ou_sigma_rad_per_m);
+    read(*it, "heading_ou_length_m", rig.odometry.heading_ou_length_m);
+    read(*it, "rotation_ou_sigma", rig.odometry.rotation_ou_sigma);
+    read(*it, "rotation_ou_length_rad", rig.odometry.rotation_ou_length_rad);
   }
   if (const auto it = j.find("lidar_noise"); it != j.end()) {
     read(*it, "range_sigma_m", rig.lidar_noise.range_sigma_m);
@@ -169,7 +177,15 @@ Json to_json(const SensorRig& rig) {
   j["odometry_noise"] = {{"translation_noise", o.translation_noise},
                          {"rotation_noise", o.rotation_noise},
                          {"scale_bias_sigma", o.scale_bias_sigma},
-                         {"yaw_drift_rad_per_m", o.yaw_drift_rad_per_m}};
+                         {"yaw_drift_rad_per_m", o.yaw_drift_rad_per_m},
+                         {"scale_ou_sigma", o.scale_ou_sigma},
+                         {"scale_ou_length_m", o.scale_ou_length_m},
+                         {"slip_ou_sigma", o.slip_ou_sigma},
+                         {"slip_ou_length_m", o.slip_ou_length_m},
+                         {"heading_ou_sigma_rad_per_m", o.heading_ou_sigma_rad_per_m},
+                         {"heading_ou_length_m", o.heading_ou_length_m},
+                         {"rotation_ou_sigma", o.rotation_ou_sigma},
+                         {"rotation_ou_length_rad", o.rotation_ou_length_rad}};
   const LidarNoise& n = rig.lidar_noise;
   j["lidar_noise"] = {{"range_sigma_m", n.range_sigma_m},
                       {"dropout_probability", n.dropout_probability},

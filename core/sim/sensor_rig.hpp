@@ -12,13 +12,35 @@
 namespace floorcue::sim {
 
 // How far the simulated wheel odometry drifts from the true motion. Every increment of the
-// true motion (in the robot frame, per odometry period) is scaled by (1 + bias + noise):
-// the bias is drawn once per log, the noise per increment.
+// true motion (in the robot frame, per odometry period) is scaled by (1 + bias + slow + noise):
+// the bias is drawn once per log, the noise per increment, and the slow errors are
+// Ornstein-Uhlenbeck processes over the distance driven (or the angle turned), as real wheel
+// odometry errs: a scale that wanders with the floor and the load, lateral slip and heading
+// drift while driving straight (notes/simulation-realism.md). They are not the localizer's
+// motion model (white Gaussian noise per update), so a filter is not judged on logs that
+// agree with it by construction.
 struct OdometryNoise {
   double translation_noise = 0.02;     // std of the per-increment scale error, metres per metre
   double rotation_noise = 0.02;        // std of the per-increment scale error, radians per radian
   double scale_bias_sigma = 0.01;      // std of the per-log scale bias of translation
   double yaw_drift_rad_per_m = 0.005;  // std of the per-log yaw drift per metre driven
+  // Slowly varying errors: the stationary std and the correlation length of each process.
+  double scale_ou_sigma = 0.04;        // translation scale error, metres per metre
+  double scale_ou_length_m = 10.0;
+  double slip_ou_sigma = 0.02;         // sideways slip, metres per metre driven
+  double slip_ou_length_m = 3.0;
+  double heading_ou_sigma_rad_per_m = 0.01;  // heading drift, radians per metre driven
+  double heading_ou_length_m = 5.0;
+  double rotation_ou_sigma = 0.03;     // rotation scale error, radians per radian
+  double rotation_ou_length_rad = 6.283185307;
+
+  // Odometry that is the true motion (tests).
+  [[nodiscard]] static OdometryNoise exact() {
+    OdometryNoise n;
+    n.translation_noise = n.rotation_noise = n.scale_bias_sigma = n.yaw_drift_rad_per_m = 0.0;
+    n.scale_ou_sigma = n.slip_ou_sigma = n.heading_ou_sigma_rad_per_m = n.rotation_ou_sigma = 0.0;
+    return n;
+  }
 };
 
 // What a 2D LiDAR returns besides the true range (Hokuyo UTM-30LX: +-30 mm up to 10 m).

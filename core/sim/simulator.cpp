@@ -31,6 +31,26 @@ enum Stream : uint64_t {
 constexpr double kTrajectoryDt = 0.01;  // the true motion is sampled at 100 Hz
 constexpr double kPeopleDt = 0.1;
 
+// An Ornstein-Uhlenbeck process over a path length s (distance driven, or angle turned):
+// stationary std `sigma`, correlation length `length`; exact discretisation, so the process is
+// the same whatever the odometry rate. Starts from its stationary distribution.
+class OuProcess {
+ public:
+  OuProcess(double sigma, double length, Rng& rng)
+      : sigma_(sigma), length_(length), value_(sigma > 0.0 ? rng.normal(0.0, sigma) : 0.0) {}
+  double advance(double ds, Rng& rng) {
+    if (!(sigma_ > 0.0) || !(length_ > 0.0) || ds <= 0.0) return value_;
+    const double decay = std::exp(-ds / length_);
+    value_ = value_ * decay + sigma_ * std::sqrt(1.0 - decay * decay) * rng.normal();
+    return value_;
+  }
+
+ private:
+  double sigma_;
+  double length_;
+  double value_;
+};
+
 double stamp_time(uint64_t k, double hz) { return std::round(static_cast<double>(k) * 1e6 / hz) / 1e6; }
 
 // Rounds to a multiple of `step` (0.1, 0.001, ...) so that the log prints short decimals.
@@ -308,6 +328,11 @@ SimulationSummary simulate(const SemanticMap& world_map, const SimulationConfig&
   Rng odom_rng = Rng::for_stream(config.seed, kOdomStream);
   const double scale_bias = odom_rng.normal(0.0, rig.odometry.scale_bias_sigma);
   const double yaw_drift = odom_rng.normal(0.0, rig.odometry.yaw_drift_rad_per_m);
+  const OdometryNoise& on = rig.odometry;
+  OuProcess scale_ou(on.scale_ou_sigma, on.scale_ou_length_m, odom_rng);
+  OuProcess slip_ou(on.slip_ou_sigma, on.slip_ou_length_m, odom_rng);
+  OuProcess heading_ou(on.heading_ou_sigma_rad_per_m, on.heading_ou_length_m, odom_rng);
+  OuProcess rotation_ou(on.rotation_ou_sigma, on.rotation_ou_length_rad, odom_rng);
   Pose2 odom;
   Pose2 last_truth = truth.at(0.0);
   uint64_t k_odom = 0, k_scan = 0, k_cam = 0;
@@ -327,10 +352,16 @@ SimulationSummary simulate(const SemanticMap& world_map, const SimulationConfig&
     if (t == t_odom) {
       const Pose2 inc = between(last_truth, pose);
       const double dist = std::hypot(inc.x_m, inc.y_m);
-      const double gain = 1.0 + scale_bias + odom_rng.normal(0.0, rig.odometry.translation_noise);
-      const Pose2 noisy{
-          inc.x_m * gain, inc.y_m * gain,
-          inc.yaw_rad * (1.0 + odom_rng.normal(0.0, rig.odometry.rotation_noise)) + yaw_drift * dist};
+      const double turn = std::abs(inc.yaw_rad);
+      const double gain = 1.0 + scale_bias + scale_ou.advance(dist, odom_rng) +
+                          odom_rng.normal(0.0, rig.odometry.translation_noise);
+      // Slip is sideways to the direction of travel, in the robot frame.
+      const double slip = slip_ou.advance(dist, odom_rng) * dist;
+      const double dir = dist > 0.0 ? std::atan2(inc.y_m, inc.x_m) : 0.0;
+      const double rot_gain =
+          1.0 + rotation_ou.advance(turn, odom_rng) + odom_rng.normal(0.0, rig.odometry.rotation_noise);
+      const Pose2 noisy{inc.x_m * gain - slip * std::sin(dir), inc.y_m * gain + slip * std::cos(dir),
+                        inc.yaw_rad * rot_gain + (yaw_drift + heading_ou.advance(dist, odom_rng)) * dist};
       odom = compose(odom, noisy);
       summary.distance_m += dist;
       last_truth = pose;

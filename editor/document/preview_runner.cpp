@@ -29,6 +29,7 @@ EvaluationOptions options_for(const PreviewRequest& request, const PreviewMap& m
   EvaluationOptions o;
   o.methods = {request.method};
   o.runs = 1;
+  if (!request.config.empty()) o.localizer = load_localizer_config(request.config);
   o.localizer.particles = request.particles;
   o.localizer.seed = request.seed;
   o.level = map.level;

@@ -31,6 +31,9 @@ struct PreviewRequest {
   Method method = Method::kSmcl;
   size_t particles = 2000;
   uint64_t seed = 1;  // the localizer's
+  // localizer.json (e.g. from `floorcue calibrate`); "" = the defaults. Method, particles and
+  // seed above override it, as the CLI's flags do.
+  std::filesystem::path config;
 };
 
 // One map to localize on: the editor's (perhaps unsaved) state or the saved file.

@@ -54,6 +54,7 @@ PreviewPanel::PreviewPanel(QWidget* parent)
       use_log_(new QRadioButton(tr("Log file"), this)),
       simulate_(new QRadioButton(tr("Simulate a random route"), this)),
       log_edit_(new QLineEdit(this)),
+      config_edit_(new QLineEdit(this)),
       seconds_(new QDoubleSpinBox(this)),
       sim_seed_(new QSpinBox(this)),
       method_(new QComboBox(this)),
@@ -70,6 +71,8 @@ PreviewPanel::PreviewPanel(QWidget* parent)
   simulate_->setChecked(true);
   log_edit_->setObjectName("previewLog");
   log_edit_->setPlaceholderText(tr("log.jsonl(.gz)"));
+  config_edit_->setObjectName("previewConfig");
+  config_edit_->setPlaceholderText(tr("defaults (or a localizer.json, e.g. from floorcue calibrate)"));
   seconds_->setObjectName("previewSeconds");
   seconds_->setRange(2, 3600);
   seconds_->setValue(30);
@@ -114,6 +117,13 @@ PreviewPanel::PreviewPanel(QWidget* parent)
   form->addRow(tr("Method"), method_);
   form->addRow(tr("Particles"), particles_);
   form->addRow(tr("Seed"), seed_);
+  auto* browse_config = new QPushButton(tr("\u2026"), this);
+  browse_config->setObjectName("previewBrowseConfig");
+  auto* config_row = new QHBoxLayout;
+  config_row->addWidget(config_edit_, 1);
+  config_row->addWidget(browse_config);
+  form->addRow(tr("Config"), config_row);
+  connect(browse_config, &QPushButton::clicked, this, &PreviewPanel::browse_config);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(run_button_);
   buttons->addWidget(compare_button_);
@@ -177,6 +187,7 @@ PreviewRequest PreviewPanel::request() const {
   r.method = method_from_string(method_->currentText().toStdString());
   r.particles = static_cast<size_t>(particles_->value());
   r.seed = static_cast<uint64_t>(seed_->value());
+  r.config = config_edit_->text().trimmed().toStdString();
   return r;
 }
 
@@ -267,6 +278,12 @@ void PreviewPanel::browse_log() {
   if (file.isEmpty()) return;
   log_edit_->setText(file);
   use_log_->setChecked(true);
+}
+
+void PreviewPanel::browse_config() {
+  const QString file = QFileDialog::getOpenFileName(this, tr("Localizer configuration"), QString(),
+                                                    tr("Localizer config (*.json);;All files (*)"));
+  if (!file.isEmpty()) config_edit_->setText(file);
 }
 
 }  // namespace floorcue::editor

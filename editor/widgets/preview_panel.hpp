@@ -50,6 +50,7 @@ class PreviewPanel final : public QWidget {
   void show_results(const std::vector<PreviewResult>& results);
   void set_running(bool running);
   void browse_log();
+  void browse_config();
 
   PreviewRunner* runner_;
   MapDocument* document_ = nullptr;
@@ -58,6 +59,7 @@ class PreviewPanel final : public QWidget {
   QRadioButton* use_log_;
   QRadioButton* simulate_;
   QLineEdit* log_edit_;
+  QLineEdit* config_edit_;
   QDoubleSpinBox* seconds_;
   QSpinBox* sim_seed_;
   QComboBox* method_;

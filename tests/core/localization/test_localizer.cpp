@@ -119,6 +119,7 @@ TEST(Localizer, WeightsAccumulateBetweenResamplings) {
   LocalizerConfig c = config(Method::kSmcl, 300);
   c.resampling.min_effective_fraction = 0.0;  // never resample
   c.recovery.mode = RecoveryMode::kNone;
+  c.semantic.gate_on_motion = false;  // two frames of a standing robot: both count here
   c.initial_pose = InitialPose{{2.0, 4.0, 0.0}, {0.5, 0.5, 0.5}};
   Localizer loc(world().map, 0, world().rig, c, &world().visibility);
   const ParticleSet before = loc.particles();
@@ -146,6 +147,24 @@ TEST(Localizer, WeightsAccumulateBetweenResamplings) {
   for (size_t i = 0; i < before.size(); ++i) ASSERT_NEAR(loc.particles().weight[i], expected[i] / sum, 1e-12);
 }
 
+TEST(Localizer, ASemanticFrameCountsOnlyAfterTheRobotMoved) {
+  // Gated like the LiDAR update: a standing robot's cameras see one view many times over.
+  const Detection desk{"desk", 0.9, {200, 0, 260, 1}};
+  LocalizerConfig c = config(Method::kSmcl, 300);
+  c.initial_pose = InitialPose{{2.0, 4.0, 0.0}, {0.5, 0.5, 0.5}};
+  Localizer loc(world().map, 0, world().rig, c, &world().visibility);
+  loc.process(OdomRecord{0.5, {0.0, 0.0, 0.0}});
+  loc.process(DetectionsRecord{1.0, 0, {desk}});
+  loc.process(DetectionsRecord{2.0, 0, {desk}});  // not moved: dropped
+  loc.process(OdomRecord{2.5, {0.05, 0.0, 0.0}});
+  loc.process(DetectionsRecord{3.0, 0, {desk}});  // 5 cm: still dropped
+  loc.process(OdomRecord{3.5, {0.15, 0.0, 0.0}});
+  loc.process(DetectionsRecord{4.0, 0, {desk}});  // 15 cm since the last update: used
+  loc.finish();
+  EXPECT_EQ(loc.stats().semantic_updates, 2U);
+  EXPECT_EQ(loc.stats().detection_frames, 4U);
+}
+
 RoomClassifier classifier_for(const std::string& category) {
   RoomClassifier c;
   c.k = 1;
@@ -165,6 +184,7 @@ TEST(Localizer, HierarchicalInitialisationUsesOnlyRoomsOfTheInferredCategory) {
   const RoomClassifier rooms = classifier_for("kitchen");
   LocalizerConfig c = config(Method::kHmcl, 2000);
   c.rooms.frames = 3;
+  c.rooms.uniform_fraction = 0.0;  // all in the kitchen; the mixture is the next test's
   Localizer loc(world().map, 0, world().rig, c, nullptr, &rooms);
   bool checked = false;
   loc.on_update = [&](const FilterUpdate&) {
@@ -179,6 +199,29 @@ TEST(Localizer, HierarchicalInitialisationUsesOnlyRoomsOfTheInferredCategory) {
   for (const LogRecord& r : records) loc.process(r);
   EXPECT_TRUE(checked);
   EXPECT_NE(loc.stats().initialization.find("kitchen"), std::string::npos) << loc.stats().initialization;
+}
+
+TEST(Localizer, HierarchicalInitialisationKeepsAUniformShare) {
+  // Never bet everything on one category: 10 % of the particles anywhere in the free space.
+  const auto records = simulate({{10.0, 6.0}, {10.5, 6.5}}, kPi / 2);
+  const RoomClassifier rooms = classifier_for("kitchen");
+  LocalizerConfig c = config(Method::kHmcl, 2000);
+  c.rooms.frames = 3;
+  Localizer loc(world().map, 0, world().rig, c, nullptr, &rooms);
+  std::optional<size_t> in_kitchen;
+  loc.on_update = [&](const FilterUpdate&) {
+    if (in_kitchen) return;
+    in_kitchen = 0;
+    const ParticleSet& p = loc.particles();
+    for (size_t i = 0; i < p.size(); ++i) *in_kitchen += p.x_m[i] > 7.9 && p.y_m[i] > 1.9 ? 1 : 0;
+  };
+  for (const LogRecord& r : records) loc.process(r);
+  ASSERT_TRUE(in_kitchen);
+  // 1800 drawn in the kitchen, 200 uniform (of which some land in the kitchen too).
+  EXPECT_GE(*in_kitchen, 1800U);
+  EXPECT_LT(*in_kitchen, 1990U);
+  EXPECT_NE(loc.stats().initialization.find("200 particles uniform"), std::string::npos)
+      << loc.stats().initialization;
 }
 
 TEST(Localizer, FallsBackToUniformWhenTheCategoryHasNoFreeCell) {
@@ -215,7 +258,9 @@ TEST(Localizer, KidnappedRobotRecovers) {
   // particles when the LiDAR likelihood drops, and the semantic cues pick the right room.
   const auto records =
       simulate({{6.0, 4.0}, {6.0, 5.5}, {5.0, 5.5}, {5.0, 3.5}, {6.5, 3.5}, {6.5, 5.5}}, kPi / 2);
-  LocalizerConfig c = config(Method::kSmcl, 3000);
+  // 10,000 particles (the paper's count): with the defaults fitted to real runs (issue 17),
+  // 3,000 and 6,000 settle in the congruent office A, 4 m off.
+  LocalizerConfig c = config(Method::kSmcl, 10000);
   c.initial_pose = InitialPose{{10.0, 1.0, 0.0}, {0.1, 0.1, 0.05}};
   Localizer loc(world().map, 0, world().rig, c, &world().visibility);
   const Replay r = run(loc, records);

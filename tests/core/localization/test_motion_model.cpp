@@ -24,49 +24,100 @@ Stats stats_of(const std::vector<double>& v) {
   return s;
 }
 
-TEST(OmniMotionModel, StandingStillAddsNoNoise) {
-  const OmniMotionModel m;
+struct Samples {
+  std::vector<double> x, y, yaw;
+};
+
+template <class Model>
+Samples sample_many(const Model& m, const Pose2& start, const Pose2& u, uint64_t seed, int n = 20000) {
+  Rng rng(seed);
+  Samples s;
+  for (int i = 0; i < n; ++i) {
+    const Pose2 p = m.sample(start, u, rng);
+    s.x.push_back(p.x_m);
+    s.y.push_back(p.y_m);
+    s.yaw.push_back(wrap_angle(p.yaw_rad - start.yaw_rad));
+  }
+  return s;
+}
+
+TEST(OmniMotionModel, StandingStillAddsNoNoiseEvenWithAFloor) {
+  OmniMotionConfig c;
+  c.floor = {0.05, 0.05};
+  const OmniMotionModel m(c);
   Rng rng(3);
   const Pose2 start{1.0, 2.0, 3.0};
   for (int i = 0; i < 100; ++i) EXPECT_EQ(m.sample(start, {}, rng), start);
 }
 
-TEST(OmniMotionModel, NoiseIsProportionalToEachComponent) {
-  // One metre forward from (0, 0, 0): x ~ N(1, 0.15^2), no side noise (side motion 0).
-  const OmniMotionModel m({0.15, 0.15, 0.15});
-  Rng rng(11);
-  std::vector<double> xs, ys, yaws;
-  for (int i = 0; i < 20000; ++i) {
-    const Pose2 p = m.sample({0, 0, 0}, {1.0, 0.0, 0.0}, rng);
-    xs.push_back(p.x_m);
-    ys.push_back(p.y_m);
-    yaws.push_back(p.yaw_rad);
-  }
-  EXPECT_NEAR(stats_of(xs).mean, 1.0, 0.005);
-  EXPECT_NEAR(stats_of(xs).std, 0.15, 0.005);
-  EXPECT_EQ(stats_of(ys).std, 0.0);
-  EXPECT_EQ(stats_of(yaws).std, 0.0);
+TEST(OmniMotionModel, StraightDriveGetsHeadingAndLateralNoise) {
+  // One metre forward: along ~ N(1, alpha3), strafe ~ N(0, alpha5), rotation ~ N(0, alpha2):
+  // the cross-coupled terms the paper's per-component model does not have.
+  const OmniMotionModel m({0.01, 0.04, 0.09, 0.0, 0.0225});
+  const Samples s = sample_many(m, {0, 0, 0}, {1.0, 0.0, 0.0}, 11);
+  EXPECT_NEAR(stats_of(s.x).mean, 1.0, 0.005);
+  EXPECT_NEAR(stats_of(s.x).std, 0.3, 0.006);
+  EXPECT_NEAR(stats_of(s.y).mean, 0.0, 0.005);
+  EXPECT_NEAR(stats_of(s.y).std, 0.15, 0.004);
+  EXPECT_NEAR(stats_of(s.yaw).std, 0.2, 0.005);
+}
+
+TEST(OmniMotionModel, TurnInPlaceGetsTranslationNoiseFromAlpha4) {
+  // 0.5 rad in place: rotation std sqrt(alpha1) * 0.5; along and strafe sqrt(alpha4) * 0.5.
+  const OmniMotionModel m({0.04, 0.0, 0.0, 0.01, 0.0});
+  const Samples s = sample_many(m, {0, 0, 0}, {0.0, 0.0, 0.5}, 4);
+  EXPECT_NEAR(stats_of(s.yaw).mean, 0.5, 0.002);
+  EXPECT_NEAR(stats_of(s.yaw).std, 0.1, 0.003);
+  EXPECT_NEAR(stats_of(s.x).std, 0.05, 0.0015);
+  EXPECT_NEAR(stats_of(s.y).std, 0.05, 0.0015);
+}
+
+TEST(OmniMotionModel, NoiseFollowsTheDirectionOfTravel) {
+  // Moving sideways (+y in the robot frame): the "along" noise is on y, the strafe on x.
+  const OmniMotionModel m({0.0, 0.0, 0.04, 0.0, 0.0});
+  const Samples s = sample_many(m, {0, 0, 0}, {0.0, 1.0, 0.0}, 8);
+  EXPECT_NEAR(stats_of(s.y).std, 0.2, 0.005);
+  EXPECT_NEAR(stats_of(s.x).std, 0.0, 1e-12);
+}
+
+TEST(OmniMotionModel, TheFloorAddsToEveryUpdate) {
+  // A 1 mm step with zero alphas still gets the floor's std on each component.
+  OmniMotionConfig c{0, 0, 0, 0, 0, {0.02, 0.01}};
+  const OmniMotionModel m(c);
+  const Samples s = sample_many(m, {0, 0, 0}, {0.001, 0.0, 0.0}, 21);
+  EXPECT_NEAR(stats_of(s.x).std, 0.02, 0.0006);
+  EXPECT_NEAR(stats_of(s.y).std, 0.02, 0.0006);
+  EXPECT_NEAR(stats_of(s.yaw).std, 0.01, 0.0003);
 }
 
 TEST(OmniMotionModel, TurnAcrossPiGivesSmallWrappedNoise) {
   // Odometry turned from 3.1 to -3.1 rad: an increment of +0.0832 rad, whose noise is
-  // 0.15 * 0.0832, not 0.15 * 6.2.
-  const OmniMotionModel m;
-  Rng rng(5);
+  // sqrt(alpha1) * 0.0832, not sqrt(alpha1) * 6.2.
+  const OmniMotionModel m({0.0225, 0, 0, 0, 0});
   const Pose2 u = between({0, 0, 3.1}, {0, 0, -3.1});
-  std::vector<double> dyaw;
-  for (int i = 0; i < 20000; ++i) dyaw.push_back(wrap_angle(m.sample({0, 0, 3.1}, u, rng).yaw_rad - 3.1));
-  EXPECT_NEAR(stats_of(dyaw).mean, 2 * kPi - 6.2, 0.001);
-  EXPECT_NEAR(stats_of(dyaw).std, 0.15 * (2 * kPi - 6.2), 0.0005);
+  const Samples s = sample_many(m, {0, 0, 3.1}, u, 5);
+  EXPECT_NEAR(stats_of(s.yaw).mean, 2 * kPi - 6.2, 0.001);
+  EXPECT_NEAR(stats_of(s.yaw).std, 0.15 * (2 * kPi - 6.2), 0.0005);
 }
 
 TEST(OmniMotionModel, MovesInTheParticlesOwnFrame) {
-  const OmniMotionModel m({0, 0, 0});
+  const OmniMotionModel m({0, 0, 0, 0, 0});
   Rng rng(1);
   const Pose2 p = m.sample({2.0, 3.0, kPi / 2}, {1.0, 0.5, 0.1}, rng);  // forward = +y, left = -x
   EXPECT_NEAR(p.x_m, 1.5, 1e-12);
   EXPECT_NEAR(p.y_m, 4.0, 1e-12);
   EXPECT_NEAR(p.yaw_rad, kPi / 2 + 0.1, 1e-12);
+}
+
+TEST(PaperOmniMotionModel, NoiseIsProportionalToEachComponentAlone) {
+  // One metre forward from (0, 0, 0): x ~ N(1, 0.15^2), no side noise (side motion 0), no
+  // heading noise: the weakness issue 17 measured on real odometry.
+  const PaperOmniMotionModel m({0.15, 0.15, 0.15});
+  const Samples s = sample_many(m, {0, 0, 0}, {1.0, 0.0, 0.0}, 11);
+  EXPECT_NEAR(stats_of(s.x).mean, 1.0, 0.005);
+  EXPECT_NEAR(stats_of(s.x).std, 0.15, 0.005);
+  EXPECT_EQ(stats_of(s.y).std, 0.0);
+  EXPECT_EQ(stats_of(s.yaw).std, 0.0);
 }
 
 TEST(DiffDriveMotionModel, WithoutNoiseFollowsTheIncrement) {

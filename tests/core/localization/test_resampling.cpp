@@ -5,6 +5,8 @@
 #include <cmath>
 #include <random>
 
+#include "core/localization/particle_set.hpp"
+
 namespace floorcue {
 namespace {
 
@@ -53,6 +55,64 @@ TEST(EffectiveSampleSize, IsNForUniformAndOneForADegenerateSet) {
   std::vector<double> w = {1.0, 3.0};
   EXPECT_DOUBLE_EQ(normalize_weights(w), 4.0);
   EXPECT_DOUBLE_EQ(effective_sample_size(w), 1.0 / (0.0625 + 0.5625));
+}
+
+TEST(KldSampleBound, GrowsWithTheOccupiedBinsAsFoxsBound) {
+  EXPECT_EQ(kld_sample_bound(0, 0.05, 2.326), 0U);
+  EXPECT_EQ(kld_sample_bound(1, 0.05, 2.326), 0U);
+  size_t last = 0;
+  for (size_t k = 2; k < 5000; k += 97) {
+    const size_t n = kld_sample_bound(k, 0.05, 2.326);
+    EXPECT_GT(n, last);
+    last = n;
+    // For many bins the bound tends to the chi-square quantile over 2 epsilon: about
+    // (k - 1) / (2 epsilon), and never below it for z > 0.
+    EXPECT_GE(static_cast<double>(n), (k - 1) / 0.1);
+  }
+  // A tighter bound needs more particles.
+  EXPECT_GT(kld_sample_bound(100, 0.01, 2.326), kld_sample_bound(100, 0.05, 2.326));
+}
+
+ParticleSet particles_at(const std::vector<Pose2>& poses) {
+  ParticleSet p;
+  p.resize(poses.size());
+  for (size_t i = 0; i < poses.size(); ++i) p.set_pose(i, poses[i]);
+  p.set_uniform_weights();
+  return p;
+}
+
+TEST(KldResample, FewParticlesForATightBeliefManyForASpreadOne) {
+  KldConfig c;
+  c.enabled = true;
+  c.min_particles = 100;
+  Rng rng(3);
+  // Everything within one 0.5 m x 10 degree bin: the minimum.
+  std::vector<Pose2> tight;
+  for (int i = 0; i < 5000; ++i) tight.push_back({1.1 + 0.0001 * (i % 100), 2.2, 0.01});
+  EXPECT_EQ(kld_resample(particles_at(tight), c, 5000, rng).size(), 100U);
+  // Spread over 20 m x 20 m and every heading: the maximum.
+  std::vector<Pose2> spread;
+  Rng u(9);
+  for (int i = 0; i < 5000; ++i) spread.push_back({u.uniform(0, 20), u.uniform(0, 20), u.uniform(-3.1, 3.1)});
+  EXPECT_EQ(kld_resample(particles_at(spread), c, 5000, rng).size(), 5000U);
+  // In between, the bound of the bins the draws occupied.
+  std::vector<Pose2> four_bins;
+  for (int i = 0; i < 4000; ++i) four_bins.push_back({0.25 + 0.5 * (i % 4), 0.25, 0.05});
+  c.min_particles = 10;  // drawing stops once the count reaches the bound of the bins seen so far
+  EXPECT_EQ(kld_resample(particles_at(four_bins), c, 5000, rng).size(), kld_sample_bound(4, c.epsilon, c.z));
+}
+
+TEST(KldResample, DrawsByWeight) {
+  KldConfig c;
+  c.enabled = true;
+  c.min_particles = 20000;
+  ParticleSet p = particles_at({{0, 0, 0}, {5, 5, 1}, {9, 9, 2}});
+  p.weight = {0.7, 0.2, 0.1};
+  Rng rng(4);
+  const std::vector<size_t> n = counts(kld_resample(p, c, 20000, rng), 3);
+  EXPECT_NEAR(n[0] / 20000.0, 0.7, 0.015);
+  EXPECT_NEAR(n[1] / 20000.0, 0.2, 0.015);
+  EXPECT_NEAR(n[2] / 20000.0, 0.1, 0.015);
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ struct Fixture {
 
 TEST(SemanticModel, DistanceAndLikelihoodForAKnownVisibilityCell) {
   const Fixture f;
-  const SemanticModel m(f.masks, f.grid, {10.0});
+  const SemanticModel m(f.masks, f.grid, {10.0, 0.0});
   const Pose2 at{1.5, 1.5, 0.0};
   // A door seen straight to the left (+pi/2) by a robot facing +x: matches bin 9, d = 0.
   EXPECT_NEAR(m.distance(at, {0, kPi / 2}), 0.0, 1e-6);
@@ -42,7 +42,7 @@ TEST(SemanticModel, DistanceAndLikelihoodForAKnownVisibilityCell) {
 
 TEST(SemanticModel, CuesCombineByTheirGeometricMean) {
   const Fixture f;
-  const SemanticModel m(f.masks, f.grid, {10.0});
+  const SemanticModel m(f.masks, f.grid, {10.0, 0.0});
   const Pose2 at{1.5, 1.5, 0.3};
   const std::vector<SemanticCue> cues = {{0, kPi / 2 - 0.1}, {1, 0.5}, {2, 1.0}};
   double product = 1.0;
@@ -51,6 +51,35 @@ TEST(SemanticModel, CuesCombineByTheirGeometricMean) {
   // By hand: world bearings 0.3 + (pi/2 - 0.1) -> 0.2 from bin 9; 0.3 + 0.5 = 0.8 from bin 0.
   const double d = (1 - std::cos(0.2)) + (1 - std::cos(0.8)) + 10.0;
   EXPECT_NEAR(m.likelihood(at, cues), std::exp(-d / 3), 1e-6);
+}
+
+TEST(SemanticModel, AnOutlierFloorBoundsWhatOneWrongCueCosts) {
+  // p_k = (1 - e) exp(-d_k) + e: a cue of a class not visible from here (a false or confused
+  // detection) costs a factor of about 1 / e, not exp(10).
+  const Fixture f;
+  const double e = 0.05;
+  const SemanticModel m(f.masks, f.grid, {10.0, e});
+  const Pose2 at{1.5, 1.5, 0.0};
+  EXPECT_NEAR(m.likelihood(at, {{0, kPi / 2}}), 1.0, 1e-6);
+  EXPECT_NEAR(m.likelihood(at, {{2, 0.0}}), (1 - e) * std::exp(-10.0) + e, 1e-9);
+  const double p_off = (1 - e) * std::exp(-(1 - std::cos(0.2))) + e;
+  EXPECT_NEAR(m.likelihood(at, {{0, kPi / 2 + 0.2}}), p_off, 2e-4);  // the table's interpolation
+  // Still the geometric mean over cues (Eq. 6), of the mixture's likelihoods.
+  EXPECT_NEAR(m.likelihood(at, {{0, kPi / 2}, {2, 0.0}}), std::sqrt((1 - e) * std::exp(-10.0) + e), 1e-6);
+  // Outliers must be a probability below 1.
+  EXPECT_THROW(SemanticModel(f.masks, f.grid, {10.0, 1.0}), std::exception);
+}
+
+TEST(SemanticModel, WithoutOutliersTheTableIsThePapersModelExactly) {
+  const Fixture f;
+  const SemanticModel m(f.masks, f.grid, {10.0, 0.0});
+  for (double off = -3.0; off <= 3.0; off += 0.37) {
+    const double expected = 1 - std::cos(std::remainder(off, 2 * kPi));  // nearest bin 9 or 18
+    const double d = m.distance({1.5, 1.5, 0.0}, {0, kPi / 2 + off});
+    EXPECT_LE(d, expected + 1e-6);  // bin 18 may be nearer than bin 9
+    EXPECT_GE(d, 0.0);
+  }
+  EXPECT_NEAR(m.distance({1.5, 1.5, 0.0}, {0, kPi / 2 + 0.3}), 1 - std::cos(0.3), 1e-6);
 }
 
 TEST(SemanticModel, RejectsAVisibilityMapOfAnotherSize) {

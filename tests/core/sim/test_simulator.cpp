@@ -34,7 +34,7 @@ Recorded run(const SemanticMap& map, const SimulationConfig& config) {
 SimulationConfig perfect(double duration_s = 30.0) {
   SimulationConfig c;
   c.world = WorldConfig::exact();
-  c.rig.odometry = {0.0, 0.0, 0.0, 0.0};
+  c.rig.odometry = OdometryNoise::exact();
   c.rig.lidar_noise = {0.0, 0.0, 0.0, 0.0};
   c.rig.detector.detection_probability = 1.0;
   c.rig.detector.false_positives_per_image = 0.0;
@@ -192,6 +192,49 @@ TEST(Simulator, OdometryDriftsButWithoutNoiseFollowsTheTruth) {
   EXPECT_LT(final_gap(c), 1e-6);
   c.rig.odometry = OdometryNoise{};
   EXPECT_GT(final_gap(c), 0.05);
+}
+
+TEST(Simulator, OdometryErrsSlowlyAsRealWheelsDoNotAsTheFilterAssumes) {
+  // Only the slow (Ornstein-Uhlenbeck) errors on: the heading error of consecutive metres is
+  // strongly correlated, and a straight drive gets lateral slip and heading drift. The filter's
+  // model (independent Gaussian noise per update) has neither correlation.
+  const SemanticMap map = test::make_office_map();
+  SimulationConfig c = perfect(60.0);
+  c.seed = 4;
+  c.rig.odometry = OdometryNoise::exact();
+  c.rig.odometry.heading_ou_sigma_rad_per_m = 0.02;
+  c.rig.odometry.heading_ou_length_m = 5.0;
+  c.rig.odometry.slip_ou_sigma = 0.03;
+  const Recorded rec = run(map, c);
+  std::vector<Pose2> odom, truth;
+  for (const LogRecord& r : rec.records) {
+    if (const auto* o = std::get_if<OdomRecord>(&r)) odom.push_back(o->pose);
+    if (const auto* g = std::get_if<GroundTruthRecord>(&r)) truth.push_back(g->pose);
+  }
+  ASSERT_EQ(odom.size(), truth.size());
+  // Per-step rotation errors of steps that drove (not turned), in rad per metre.
+  std::vector<double> drift;
+  double lateral = 0.0;
+  for (size_t i = 1; i < odom.size(); ++i) {
+    const Pose2 u = between(odom[i - 1], odom[i]);
+    const Pose2 g = between(truth[i - 1], truth[i]);
+    const double d = std::hypot(g.x_m, g.y_m);
+    if (d < 0.01 || std::abs(g.yaw_rad) > 0.01) continue;
+    drift.push_back(wrap_angle(u.yaw_rad - g.yaw_rad) / d);
+    lateral += std::abs(u.y_m - g.y_m);
+  }
+  ASSERT_GT(drift.size(), 100U);
+  double mean = 0.0;
+  for (double v : drift) mean += v;
+  mean /= static_cast<double>(drift.size());
+  double var = 0.0, cov = 0.0;
+  for (size_t i = 0; i < drift.size(); ++i) {
+    var += (drift[i] - mean) * (drift[i] - mean);
+    if (i + 1 < drift.size()) cov += (drift[i] - mean) * (drift[i + 1] - mean);
+  }
+  EXPECT_GT(var, 0.0);
+  EXPECT_GT(cov / var, 0.9);  // about exp(-0.02 m / 5 m) for 2 cm steps
+  EXPECT_GT(lateral, 0.01);   // sideways error while driving straight
 }
 
 TEST(Simulator, LogPassesTheReadersChecksAndSameSeedSameLog) {
