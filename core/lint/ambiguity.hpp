@@ -26,8 +26,10 @@ namespace floorcue {
 //    a mirror. They are congruent under a transform when every wall cell of each lies
 //    within geometry_tolerance_m of a wall cell of the other (symmetric Hausdorff distance
 //    of the wall sets, looked up in distance transforms of the walls, to within half a cell).
-// 3. Content. Static objects (not dynamic classes) count for every room their rectangle,
-//    grown by room_margin_m, touches. Two congruent rooms are indistinguishable when, under
+// 3. Content. Static objects (not dynamic classes) count for every room whose free space
+//    their rectangle, grown by room_margin_m, reaches without crossing a wall
+//    (LevelContext::rooms_facing): a door for both rooms it joins, a desk against a thin
+//    wall not for the room behind it. Two congruent rooms are indistinguishable when, under
 //    one of the transforms that make them congruent, their objects can be paired one to one
 //    with equal classes and every pair's rectangles (one transformed) lie within
 //    semantic_tolerance_m Hausdorff distance: as far as the paper's hand-made rectangles

@@ -34,7 +34,7 @@ std::vector<RoomContent> room_contents(const SemanticMap& map, LevelContext& lev
         !is_static(map, config, obj.class_name)) {
       continue;
     }
-    for (const auto& [room, cells] : level.rooms_in(level.cells_touching(n, config.room_margin_m))) {
+    for (const int room : level.rooms_facing(n, config.room_margin_m)) {
       RoomContent& rc = rooms[static_cast<size_t>(room)];
       const Point2 c = rc.shape.centroid_m;
       rc.objects.push_back({obj.id,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include <opencv2/imgproc.hpp>
 
@@ -124,6 +125,49 @@ std::vector<std::pair<int, int>> LevelContext::rooms_in(const CellBox& box) {
     }
   }
   return {counts.begin(), counts.end()};
+}
+
+std::vector<int> LevelContext::rooms_facing(const Rect& rect, double margin_m) {
+  const CellBox own = cells_touching(rect);
+  const CellBox grown = cells_touching(rect, margin_m);
+  std::set<int> out;
+  if (grown.empty()) return {};
+  const cv::Mat& free = free_mask();
+  const RoomCover& cover = rooms();
+  const auto add_room = [&](int c, int r) {
+    if (const int room = cover.room_at(c, r); room >= 0) out.insert(room);
+  };
+  // Breadth-first through free cells of the grown box, from the free cells of the rectangle.
+  const int w = grown.c1 - grown.c0 + 1;
+  std::vector<char> seen(static_cast<size_t>(grown.count()), 0);
+  std::vector<std::pair<int, int>> queue;
+  const auto visit = [&](int c, int r) {
+    if (c < grown.c0 || c > grown.c1 || r < grown.r0 || r > grown.r1) return;
+    char& s = seen[static_cast<size_t>((r - grown.r0) * w + (c - grown.c0))];
+    if (s != 0 || free.at<uint8_t>(r, c) == 0) return;
+    s = 1;
+    queue.emplace_back(c, r);
+  };
+  for (int r = own.r0; r <= own.r1; ++r) {
+    for (int c = own.c0; c <= own.c1; ++c) visit(c, r);
+  }
+  if (queue.empty()) {
+    for (int r = grown.r0; r <= grown.r1; ++r) {
+      for (int c = grown.c0; c <= grown.c1; ++c) {
+        if (free.at<uint8_t>(r, c) != 0) add_room(c, r);
+      }
+    }
+    return {out.begin(), out.end()};
+  }
+  for (size_t i = 0; i < queue.size(); ++i) {
+    const auto [c, r] = queue[i];
+    add_room(c, r);
+    visit(c + 1, r);
+    visit(c - 1, r);
+    visit(c, r + 1);
+    visit(c, r - 1);
+  }
+  return {out.begin(), out.end()};
 }
 
 }  // namespace floorcue

@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -81,6 +82,12 @@ class LevelContext {
   [[nodiscard]] CellBox cells_touching(const Rect& rect, double margin_m = 0.0) const;
   // Room indices (into Level::rooms) with at least one cell in `box`, with their cell counts.
   [[nodiscard]] std::vector<std::pair<int, int>> rooms_in(const CellBox& box);
+  // Room indices (ascending) whose free space `rect` faces within `margin_m`: the free cells
+  // of its grown cell box that a 4-connected path of free cells inside that box joins to a
+  // free cell of the rectangle itself, so a wall between them is not crossed (the neighbour
+  // behind a thin wall does not see a desk standing against it). A rectangle without a free
+  // cell (drawn inside a wall) faces the rooms of every free cell of its grown box.
+  [[nodiscard]] std::vector<int> rooms_facing(const Rect& rect, double margin_m);
 
  private:
   const Level& level_;
