@@ -119,6 +119,10 @@ void add_cad_layer_flags(CLI::App& sub, CadOptionFlags& f) {
 void add_cad_option_flags(CLI::App& sub, CadOptionFlags& f) {
   sub.add_option("--resolution", f.resolution_m_per_px, "Floor plan cell size in metres (default 0.05)")
       ->check(CLI::PositiveNumber);
+  add_cad_drawing_flags(sub, f);
+}
+
+void add_cad_drawing_flags(CLI::App& sub, CadOptionFlags& f) {
   sub.add_option(
       "--units", f.units,
       "Drawing unit: auto (the drawing's $INSUNITS), mm, cm, dm, m, in, ft (an explicit unit wins over "
@@ -132,12 +136,12 @@ void add_cad_option_flags(CLI::App& sub, CadOptionFlags& f) {
 bool is_cad_drawing_path(const std::string& path) { return !cad_format_for(path).empty(); }
 
 int run_new_from_cad(const std::string& drawing, const std::string& output, bool force,
-                     const CadOptionFlags& flags, const std::string& preview) {
+                     const CadOptionFlags& flags, const std::string& preview, const CadImportOptions& base) {
   if (std::filesystem::exists(output) && !force) {
     throw Error("the map already exists; pass --force to replace it (or use `floorcue cad reimport`)",
                 {output});
   }
-  CadImportOptions options = import_options_from_flags(flags, CadImportOptions{});
+  CadImportOptions options = import_options_from_flags(flags, base);
   options.map_path = output;
   options.image = default_floor_plan_image(output);
   CadImportResult result = new_map_from_cad(drawing, options);
@@ -180,20 +184,18 @@ void register_cad(CLI::App& app, Runner& run) {
       ->required();
   import->add_flag("--force", o->force, "Replace an existing map");
   add_import_flags(import, *o);
-  import->callback([o, &run] { run = [o] { return run_import(*o);
-};
-}  // namespace
-);
+  import->callback([o, &run] { run = [o] { return run_import(*o); }; });
 
-CLI::App* reimport = cad->add_subcommand("reimport",
-                                         "Update a map from its (changed) drawing, keeping your "
-                                         "objects, room names and categories");
-reimport->add_option("map", o->input, "A map made by `floorcue cad import` (NAME.floorcue.json)")->required();
-reimport->add_option("--drawing", o->drawing, "Read this drawing instead of the recorded one");
-reimport->add_option("-o,--output", o->output, "Write the result here instead of replacing the map");
-add_import_flags(reimport, *o);
-reimport->callback([o, &run] { run = [o] { return run_reimport(*o); }; });
-}  // namespace floorcue::cli
+  CLI::App* reimport = cad->add_subcommand("reimport",
+                                           "Update a map from its (changed) drawing, keeping your "
+                                           "objects, room names and categories");
+  reimport->add_option("map", o->input, "A map made by `floorcue cad import` (NAME.floorcue.json)")
+      ->required();
+  reimport->add_option("--drawing", o->drawing, "Read this drawing instead of the recorded one");
+  reimport->add_option("-o,--output", o->output, "Write the result here instead of replacing the map");
+  add_import_flags(reimport, *o);
+  reimport->callback([o, &run] { run = [o] { return run_reimport(*o); }; });
+}
 
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "cli/cad_cmd.hpp"
 #include "cli/commands.hpp"
 #include "cli/room_segmentation_options.hpp"
 #include "core/common/error.hpp"
@@ -25,6 +26,8 @@ struct NewOptions {
   std::vector<double> origin_m;
   bool force = false;
   RoomSegmentationConfig config;
+  CadOptionFlags cad;   // a drawing: --units, the layer and block flags
+  std::string preview;  // a drawing: also render the new map
 };
 
 bool is_yaml(const fs::path& p) {
@@ -68,7 +71,25 @@ std::string map_name(const fs::path& out) {
   return out.stem().string();
 }
 
+// `new PLAN.dxf` is `cad import PLAN.dxf` with the room segmentation flags of `new`.
+int run_new_from_drawing(const NewOptions& o) {
+  if (!o.origin_m.empty()) {
+    throw Error("--origin is for a bare image; a drawing keeps its own coordinates (docs/cad-import.md)",
+                {o.floor_plan});
+  }
+  CadOptionFlags flags = o.cad;
+  if (o.resolution_m_per_px > 0.0) flags.resolution_m_per_px = o.resolution_m_per_px;
+  CadImportOptions base;
+  base.rooms = o.config;
+  return run_new_from_cad(o.floor_plan, o.out, o.force, flags, o.preview, base);
+}
+
 int run_new(const NewOptions& o) {
+  if (is_cad_drawing_path(o.floor_plan)) return run_new_from_drawing(o);
+  if (!o.preview.empty() || o.cad != CadOptionFlags{}) {
+    throw Error("--preview, --units and the layer and block flags are for a CAD drawing (.dxf, .dwg, .svg)",
+                {o.floor_plan});
+  }
   if (fs::exists(o.out) && !o.force) {
     throw Error("already exists; pass --force to replace it", {o.out});
   }
@@ -101,13 +122,16 @@ void register_new(CLI::App& app, Runner& run) {
       "new",
       "Create a map from a bare floor plan: one level, rooms segmented automatically "
       "(docs/room-segmentation.md), the paper's default classes and room categories. The floor plan "
-      "image is referenced by a path relative to the output file's folder, not copied");
+      "image is referenced by a path relative to the output file's folder, not copied. A CAD drawing "
+      "(.dxf, .dwg, .svg) is imported as by `floorcue cad import` (docs/cad-import.md)");
   sub->add_option("floor_plan", o->floor_plan,
-                  "A map_server YAML (FLOORPLAN.yaml) or an image (PNG, PGM, ...) with --resolution")
+                  "A map_server YAML (FLOORPLAN.yaml), an image (PNG, PGM, ...) with --resolution, or a "
+                  "CAD drawing (PLAN.dxf, .dwg, .svg)")
       ->required()
       ->check(CLI::ExistingFile);
   sub->add_option("-o,--output", o->out, "The map to write (NAME.floorcue.json)")->required();
-  sub->add_option("--resolution", o->resolution_m_per_px, "Metres per pixel of a bare image")
+  sub->add_option("--resolution", o->resolution_m_per_px,
+                  "Metres per pixel of a bare image; a drawing's floor plan cell size (default 0.05)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--origin", o->origin_m,
                   "World position X,Y (metres) of the image's lower-left corner, default 0,0")
@@ -115,6 +139,8 @@ void register_new(CLI::App& app, Runner& run) {
       ->expected(2);
   sub->add_flag("--force", o->force, "Replace the output file if it exists");
   add_room_segmentation_options(sub, o->config);
+  add_cad_drawing_flags(*sub, o->cad);
+  sub->add_option("--preview", o->preview, "A drawing: also render the new map to this PNG (floorcue render)");
   sub->callback([o, &run] { run = [o] { return run_new(*o); }; });
 }
 

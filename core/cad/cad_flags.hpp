@@ -19,6 +19,8 @@ struct CadOptionFlags {
   std::string ignored_layers;  // "-" = none
   std::string door_blocks;
   std::string block_classes_file;  // JSON {pattern: class}
+
+  bool operator==(const CadOptionFlags&) const = default;
 };
 
 // `base` with the flags that are set applied; floorcue::Error for bad units or a bad block

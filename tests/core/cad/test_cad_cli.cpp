@@ -80,5 +80,40 @@ TEST(CadCli, BadInputIsOneErrorLineWithExitCodeTwo) {
   EXPECT_FALSE(std::filesystem::exists(dir / "m.floorcue.json"));
 }
 
+// The README: `floorcue new PLAN.dxf` does the same as `floorcue cad import` (issue 18).
+TEST(CadCli, NewOnADrawingMakesTheMapCadImportMakes) {
+  FLOORCUE_REQUIRE_EZDXF_DRAWINGS();
+  TempDir dir;
+  const std::string drawing = shell_quote(cad_drawings_dir() / "office_mm.dxf");
+  const auto by_new = run_floorcue("new " + drawing + " --resolution 0.1 -o " + shell_quote(dir / "a.floorcue.json"));
+  ASSERT_EQ(by_new.exit_code, 0) << by_new.err;
+  EXPECT_NE(by_new.err.find("3 rooms (3 named"), std::string::npos) << by_new.err;
+  const auto by_cad = run_floorcue("cad import " + drawing + " --resolution 0.1 -o " +
+                                   shell_quote(dir / "b.floorcue.json"));
+  ASSERT_EQ(by_cad.exit_code, 0) << by_cad.err;
+  const SemanticMap a = load_semantic_map(dir / "a.floorcue.json");
+  const SemanticMap b = load_semantic_map(dir / "b.floorcue.json");
+  EXPECT_EQ(a.levels.at(0).floor_plan.image, "a.png");
+  EXPECT_EQ(a.levels.at(0).floor_plan.params.resolution_m_per_px, 0.1);
+  EXPECT_EQ(a.levels.at(0).floor_plan.grid.values(), b.levels.at(0).floor_plan.grid.values());
+  EXPECT_EQ(a.levels.at(0).rooms, b.levels.at(0).rooms);
+  EXPECT_EQ(a.levels.at(0).objects, b.levels.at(0).objects);
+  EXPECT_EQ(a.classes, b.classes);
+
+  const auto origin = run_floorcue("new " + drawing + " --origin 1,2 -o " + shell_quote(dir / "d.floorcue.json"));
+  EXPECT_EQ(origin.exit_code, 2);
+  EXPECT_NE(origin.err.find("--origin is for a bare image"), std::string::npos) << origin.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "d.floorcue.json"));
+}
+
+TEST(CadCli, NewOnADrawingWithoutCadSupportSaysSo) {
+  if (cad_support_available()) GTEST_SKIP() << "this build has CAD support";
+  TempDir dir;
+  test::write_text(dir / "plan.dxf", "0\nEOF\n");
+  const auto r = run_floorcue("new " + shell_quote(dir / "plan.dxf") + " -o " + shell_quote(dir / "m.floorcue.json"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no CAD support"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace floorcue
