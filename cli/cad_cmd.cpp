@@ -9,6 +9,7 @@
 
 #include "cli/cad_cmd.hpp"
 #include "cli/commands.hpp"
+#include "cli/map_input.hpp"
 #include "core/cad/cad_reader.hpp"
 #include "core/cad/cad_reimport.hpp"
 #include "core/common/error.hpp"
@@ -81,6 +82,7 @@ int run_import(const CadCmdOptions& o) {
 
 int run_reimport(const CadCmdOptions& o) {
   const SemanticMap map = load_semantic_map(o.input);
+  if (!o.preview.empty()) refuse_to_overwrite_floor_plans(o.preview, map, "--preview");
   const CadImportOptions options = import_options_from_flags(o.flags, recorded_import_options(map));
   CadReimportResult result = reimport_cad(map, o.drawing, options);
   print_warnings(result.import.warnings);
@@ -144,6 +146,10 @@ int run_new_from_cad(const std::string& drawing, const std::string& output, bool
   CadImportOptions options = import_options_from_flags(flags, base);
   options.map_path = output;
   options.image = default_floor_plan_image(output);
+  if (!preview.empty()) {
+    refuse_to_overwrite_floor_plan(preview, std::filesystem::path(output).parent_path() / options.image,
+                                   "--preview");
+  }
   CadImportResult result = new_map_from_cad(drawing, options);
   print_warnings(result.warnings);
   save_map_and_floor_plans(result.map, output);

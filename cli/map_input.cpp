@@ -34,6 +34,26 @@ LoadedMap load_map_input(const std::string& path, bool load_images) {
   return out;
 }
 
+void refuse_to_overwrite_floor_plan(const std::filesystem::path& out, const std::filesystem::path& floor_plan,
+                                    const std::string& what) {
+  std::error_code ec;
+  const auto a = std::filesystem::weakly_canonical(std::filesystem::absolute(out), ec);
+  const auto b = std::filesystem::weakly_canonical(std::filesystem::absolute(floor_plan), ec);
+  if (!ec && a == b) {
+    throw Error("is the map's floor plan image (" + floor_plan.string() + "); " + what +
+                    " would replace its walls with a picture: choose another file",
+                {out.string()});
+  }
+}
+
+void refuse_to_overwrite_floor_plans(const std::filesystem::path& out, const SemanticMap& map,
+                                     const std::string& what) {
+  for (const Level& level : map.levels) {
+    if (!level.floor_plan.image.empty())
+      refuse_to_overwrite_floor_plan(out, map.base_dir() / level.floor_plan.image, what);
+  }
+}
+
 void print_import_warnings(const LoadedMap& loaded, std::ostream& out) {
   for (const Diagnostic& d : loaded.import_warnings) {
     const std::string where = d.where.to_string();

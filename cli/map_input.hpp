@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <ostream>
 #include <string>
 
@@ -22,6 +23,14 @@ void print_import_warnings(const LoadedMap& loaded, std::ostream& out);
 // A map to localize in: native, MAPhisto folder, or a plain map_server YAML (one level, no
 // rooms or objects). Import warnings go to stderr.
 [[nodiscard]] SemanticMap load_localization_map(const std::string& path);
+
+// Error naming `out` when it is the same file as `floor_plan`: a picture written there would
+// replace the walls of the map (`what` names the option, e.g. "--preview").
+void refuse_to_overwrite_floor_plan(const std::filesystem::path& out, const std::filesystem::path& floor_plan,
+                                    const std::string& what);
+// The same for every level's floor plan image of `map`.
+void refuse_to_overwrite_floor_plans(const std::filesystem::path& out, const SemanticMap& map,
+                                     const std::string& what);
 
 // The index of the level with id `level` (--level); "" = the first. Error when absent.
 [[nodiscard]] size_t level_index(const SemanticMap& map, const std::string& level);

@@ -22,6 +22,7 @@ struct RenderCmdOptions {
 int run_render(const RenderCmdOptions& o) {
   const LoadedMap loaded = load_map_input(o.map);
   print_import_warnings(loaded, std::cerr);
+  refuse_to_overwrite_floor_plans(o.out, loaded.map, "-o");
   const Level& level = find_level(loaded.map, o.level);
   RenderOptions options;
   options.scale = o.scale;

@@ -46,6 +46,20 @@ TEST(RenderCommand, RendersTheDemoMapDeterministically) {
   EXPECT_EQ(test::read_text(tmp / "a.png"), test::read_text(tmp / "b.png"));
 }
 
+TEST(RenderCommand, RefusesToWriteOverTheMapsFloorPlanImage) {
+  // docs/cad-import.md once rendered office.floorcue.json to office.png, its own floor plan.
+  test::TempDir tmp;
+  std::filesystem::copy(test::test_data_dir() / "render" / "tiny", tmp.path() / "tiny");
+  const SemanticMap map = load_semantic_map(tmp / "tiny/tiny.floorcue.json");
+  const std::filesystem::path image = tmp.path() / "tiny" / map.levels[0].floor_plan.image;
+  const std::string before = test::read_text(image);
+  const auto r = test::run_floorcue("render " + test::shell_quote(tmp / "tiny/tiny.floorcue.json") + " -o " +
+                                    test::shell_quote(image));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("is the map's floor plan image"), std::string::npos) << r.err;
+  EXPECT_EQ(test::read_text(image), before);
+}
+
 TEST(RenderCommand, BadArgumentsExitTwoWithOneLineNamingTheProblem) {
   test::TempDir tmp;
   const std::string out = (tmp / "x.png").string();

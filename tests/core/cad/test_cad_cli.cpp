@@ -115,5 +115,16 @@ TEST(CadCli, NewOnADrawingWithoutCadSupportSaysSo) {
   EXPECT_NE(r.err.find("no CAD support"), std::string::npos) << r.err;
 }
 
+TEST(CadCli, PreviewOverTheFloorPlanImageIsRefused) {
+  FLOORCUE_REQUIRE_EZDXF_DRAWINGS();
+  TempDir dir;
+  const auto r = run_floorcue("cad import " + shell_quote(cad_drawings_dir() / "office_mm.dxf") + " -o " +
+                              shell_quote(dir / "office.floorcue.json") + " --preview " +
+                              shell_quote(dir / "office.png"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--preview would replace its walls"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "office.floorcue.json"));
+}
+
 }  // namespace
 }  // namespace floorcue
