@@ -32,6 +32,11 @@ foreach(dir ${core_modules})
   endif()
 endforeach()
 floorcue_add_test_binary(test_cli "${CMAKE_CURRENT_SOURCE_DIR}/cli")
+# tests/cli/test_documented_commands.cpp runs the editor command lines of the docs too (skipped
+# when the editor is not built).
+if(TARGET floorcue-editor)
+  target_compile_definitions(test_cli PRIVATE FLOORCUE_EDITOR_BINARY="$<TARGET_FILE:floorcue-editor>")
+endif()
 # The fuzz targets, replayed on the inputs that once crashed them (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)
 
