@@ -1,6 +1,8 @@
 #include "editor/document/lint_runner.hpp"
 
 #include <filesystem>
+#include <memory>
+#include <string>
 #include <utility>
 
 #include "core/map/native_format.hpp"
@@ -12,32 +14,27 @@ namespace {
 constexpr const char* kLintConfigName = "lint.json";
 }  // namespace
 
-LintRunner::LintRunner(QObject* parent) : QObject(parent) {
-  timer_.setSingleShot(true);
-  timer_.setInterval(kDefaultDelayMs);
-  pool_.setMaxThreadCount(1);
-  connect(&timer_, &QTimer::timeout, this, &LintRunner::run_now);
-}
+LintRunner::LintRunner(QObject* parent) : QObject(parent), jobs_(this, kDefaultDelayMs, [this] { run_now(); }) {}
 
-LintRunner::~LintRunner() { pool_.waitForDone(); }
+LintRunner::~LintRunner() { jobs_.wait(); }
 
 void LintRunner::set_document(MapDocument* document) {
   if (document_ != nullptr) disconnect(document_, nullptr, this, nullptr);
   document_ = document;
-  ++generation_;
+  jobs_.invalidate();
   report_ = {};
   if (document_ == nullptr) {
-    timer_.stop();
+    jobs_.stop_timer();
     emit reportReady(report_);
     return;
   }
   // Every model change goes through the undo stack, except the category list and level
   // switches, which have their own signals.
-  connect(document_->undo_stack(), &QUndoStack::indexChanged, this, &LintRunner::schedule);
-  connect(document_, &MapDocument::levelChanged, this, &LintRunner::schedule);
+  connect(document_->undo_stack(), &QUndoStack::indexChanged, this, [this] { jobs_.schedule(); });
+  connect(document_, &MapDocument::levelChanged, this, [this] { jobs_.schedule(); });
   connect(document_, &MapDocument::pathChanged, this, [this] {
     load_config();
-    schedule();
+    jobs_.schedule();
   });
   load_config();
   run_now();
@@ -56,45 +53,32 @@ void LintRunner::load_config() {
   }
 }
 
-void LintRunner::schedule() {
-  ++generation_;
-  timer_.start();
-}
-
 void LintRunner::run_now() {
-  timer_.stop();
-  if (document_ == nullptr) return;
-  if (running_) {
-    rerun_ = true;
-    return;
-  }
-  running_ = true;
-  rerun_ = false;
+  jobs_.stop_timer();
+  if (document_ == nullptr || !jobs_.begin()) return;
   emit started();
   // The worker gets its own copy: the GUI keeps editing the document meanwhile.
-  const uint64_t generation = generation_;
   auto map = std::make_shared<SemanticMap>(document_->map());
   const LintConfig config = config_;
-  pool_.start([this, generation, map, config] {
-    const std::string text = to_canonical_text(*map);
-    LintInputs inputs;
-    inputs.file = map->path.empty() ? "untitled" : map->path.string();
-    inputs.text = text;
-    LintReport report = lint_map(*map, config, inputs);
-    QMetaObject::invokeMethod(
-        this, [this, generation, r = std::move(report)]() mutable { deliver(generation, std::move(r)); },
-        Qt::QueuedConnection);
-  });
+  jobs_.start(
+      [map, config] {
+        const std::string text = to_canonical_text(*map);
+        LintInputs inputs;
+        inputs.file = map->path.empty() ? "untitled" : map->path.string();
+        inputs.text = text;
+        return lint_map(*map, config, inputs);
+      },
+      [this](uint64_t generation, LintReport report) { deliver(generation, std::move(report)); });
 }
 
 void LintRunner::deliver(uint64_t generation, LintReport report) {
-  running_ = false;
-  if (generation == generation_) {
+  jobs_.finish();
+  if (generation == jobs_.generation()) {
     report_ = std::move(report);
     emit reportReady(report_);
   }
   // Newer edits: lint again, unless the debounce timer is about to.
-  if (rerun_ || (generation != generation_ && !timer_.isActive())) run_now();
+  if (jobs_.rerun_needed(generation)) run_now();
 }
 
 }  // namespace floorcue::editor

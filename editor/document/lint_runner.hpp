@@ -3,10 +3,9 @@
 #include <cstdint>
 
 #include <QObject>
-#include <QThreadPool>
-#include <QTimer>
 
 #include "core/lint/lint.hpp"
+#include "editor/document/debounced_jobs.hpp"
 
 namespace floorcue::editor {
 
@@ -14,8 +13,8 @@ class MapDocument;
 
 // Re-runs `floorcue lint`'s engine (core/lint/lint.hpp) after every edit: edits restart a short
 // timer (debounce), then lint_map runs on a copy of the map in a worker thread and the report
-// comes back to the GUI thread. A report for an older state than the newest is dropped, so the
-// panel never shows findings about a map that no longer exists.
+// comes back to the GUI thread (DebouncedJobs). A report for an older state than the newest is
+// dropped, so the panel never shows findings about a map that no longer exists.
 class LintRunner final : public QObject {
   Q_OBJECT
 
@@ -27,12 +26,12 @@ class LintRunner final : public QObject {
 
   // The document to lint (nullptr: none). Lints it right away.
   void set_document(MapDocument* document);
-  void set_delay_ms(int delay_ms) { timer_.setInterval(delay_ms); }
+  void set_delay_ms(int delay_ms) { jobs_.set_delay_ms(delay_ms); }
   // The configuration: lint.json beside the map when there is one, else the defaults.
   [[nodiscard]] const LintConfig& config() const { return config_; }
-  [[nodiscard]] bool running() const { return running_; }
+  [[nodiscard]] bool running() const { return jobs_.running(); }
   // No lint running and none scheduled: report() describes the map as it is.
-  [[nodiscard]] bool idle() const { return !running_ && !timer_.isActive(); }
+  [[nodiscard]] bool idle() const { return jobs_.idle(); }
   [[nodiscard]] const LintReport& report() const { return report_; }
   // Lints now instead of after the delay.
   void run_now();
@@ -43,18 +42,13 @@ class LintRunner final : public QObject {
   void configProblem(const QString& message);
 
  private:
-  void schedule();
   void load_config();
   void deliver(uint64_t generation, LintReport report);
 
   MapDocument* document_ = nullptr;
-  QTimer timer_;
-  QThreadPool pool_;  // one thread: lints run one after the other
   LintConfig config_;
   LintReport report_;
-  uint64_t generation_ = 0;  // bumped by every edit
-  bool running_ = false;
-  bool rerun_ = false;  // an edit arrived while a lint was running
+  DebouncedJobs jobs_;  // last: destroyed first, waiting for a running lint
 };
 
 }  // namespace floorcue::editor

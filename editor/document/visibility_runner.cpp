@@ -35,16 +35,14 @@ std::pair<VisibilityMap, std::string> load_level(const SemanticMap& map, size_t 
 }  // namespace
 
 VisibilityRunner::VisibilityRunner(QObject* parent)
-    : QObject(parent), config_(localizer_visibility_config(SemanticSection{}, 1)) {
+    : QObject(parent),
+      config_(localizer_visibility_config(SemanticSection{}, 1)),
+      jobs_(this, kDefaultDelayMs, [this] { run_now(); }) {
   // Leave a core to the GUI; the result does not depend on the thread count.
   config_.threads = std::max(1, QThread::idealThreadCount() - 1);
-  timer_.setSingleShot(true);
-  timer_.setInterval(kDefaultDelayMs);
-  pool_.setMaxThreadCount(1);
-  connect(&timer_, &QTimer::timeout, this, &VisibilityRunner::run_now);
 }
 
-VisibilityRunner::~VisibilityRunner() { pool_.waitForDone(); }
+VisibilityRunner::~VisibilityRunner() { jobs_.wait(); }
 
 void VisibilityRunner::set_document(MapDocument* document) {
   if (document_ != nullptr) disconnect(document_, nullptr, this, nullptr);
@@ -53,13 +51,13 @@ void VisibilityRunner::set_document(MapDocument* document) {
   source_ = Source::kNone;
   rebuilt_because_.clear();
   error_.clear();
-  ++generation_;
-  timer_.stop();
+  jobs_.invalidate();
+  jobs_.stop_timer();
   if (document_ == nullptr) {
     emit mapReady();
     return;
   }
-  connect(document_->undo_stack(), &QUndoStack::indexChanged, this, &VisibilityRunner::schedule);
+  connect(document_->undo_stack(), &QUndoStack::indexChanged, this, [this] { jobs_.schedule(); });
   connect(document_, &MapDocument::levelChanged, this, &VisibilityRunner::reload);
   connect(document_, &MapDocument::pathChanged, this, &VisibilityRunner::reload);
   reload();
@@ -68,13 +66,8 @@ void VisibilityRunner::set_document(MapDocument* document) {
 void VisibilityRunner::reload() {
   reload_ = true;
   map_.reset();
-  ++generation_;
+  jobs_.invalidate();
   run_now();
-}
-
-void VisibilityRunner::schedule() {
-  ++generation_;
-  timer_.start();
 }
 
 QString VisibilityRunner::status_text() const {
@@ -100,54 +93,47 @@ QString VisibilityRunner::status_text() const {
 }
 
 void VisibilityRunner::run_now() {
-  timer_.stop();
-  if (document_ == nullptr) return;
-  if (running_) {
-    rerun_ = true;
-    return;
-  }
-  running_ = true;
-  rerun_ = false;
+  jobs_.stop_timer();
+  if (document_ == nullptr || !jobs_.begin()) return;
   emit started();
-  const uint64_t generation = generation_;
   const bool reload = reload_ || map_ == nullptr;
   reload_ = false;
   auto map = std::make_shared<SemanticMap>(document_->map());
   const auto level = static_cast<size_t>(document_->level_index());
   std::shared_ptr<const VisibilityMap> base = map_;
   const VisibilityConfig config = config_;
-  pool_.start([this, generation, reload, map, level, base, config] {
-    Result r;
-    try {
-      if (reload) {
-        auto [vis, why] = load_level(*map, level, config);
-        r.map = std::make_shared<const VisibilityMap>(std::move(vis));
-        r.source = why.empty() ? Source::kCache : Source::kBuilt;
-        r.rebuilt_because = QString::fromStdString(why);
-      } else {
-        auto vis = std::make_shared<VisibilityMap>(*base);
-        const VisibilityMap::Update u = vis->update(*map, level, config.threads);
-        r.source = u == VisibilityMap::Update::kIncremental ? Source::kIncremental
-                   : u == VisibilityMap::Update::kRebuilt   ? Source::kBuilt
-                                                            : Source::kUnchanged;
-        if (u == VisibilityMap::Update::kRebuilt)
-          r.rebuilt_because = QStringLiteral("the floor plan or classes changed");
-        r.map = std::move(vis);
-      }
-    } catch (const std::exception& e) {
-      r.error = QString::fromStdString(e.what());
-    }
-    QMetaObject::invokeMethod(
-        this, [this, generation, r = std::move(r)]() mutable { deliver(generation, std::move(r)); },
-        Qt::QueuedConnection);
-  });
+  jobs_.start(
+      [reload, map, level, base, config] {
+        Result r;
+        try {
+          if (reload) {
+            auto [vis, why] = load_level(*map, level, config);
+            r.map = std::make_shared<const VisibilityMap>(std::move(vis));
+            r.source = why.empty() ? Source::kCache : Source::kBuilt;
+            r.rebuilt_because = QString::fromStdString(why);
+          } else {
+            auto vis = std::make_shared<VisibilityMap>(*base);
+            const VisibilityMap::Update u = vis->update(*map, level, config.threads);
+            r.source = u == VisibilityMap::Update::kIncremental ? Source::kIncremental
+                       : u == VisibilityMap::Update::kRebuilt   ? Source::kBuilt
+                                                                : Source::kUnchanged;
+            if (u == VisibilityMap::Update::kRebuilt)
+              r.rebuilt_because = QStringLiteral("the floor plan or classes changed");
+            r.map = std::move(vis);
+          }
+        } catch (const std::exception& e) {
+          r.error = QString::fromStdString(e.what());
+        }
+        return r;
+      },
+      [this](uint64_t generation, Result r) { deliver(generation, std::move(r)); });
 }
 
 void VisibilityRunner::deliver(uint64_t generation, Result result) {
-  running_ = false;
+  jobs_.finish();
   // A reload requested meanwhile (another level, another file) makes this result useless even
   // as a base for an incremental update.
-  if (!reload_ || generation == generation_) {
+  if (!reload_ || generation == jobs_.generation()) {
     error_ = result.error;
     if (result.error.isEmpty()) {
       map_ = std::move(result.map);
@@ -160,7 +146,7 @@ void VisibilityRunner::deliver(uint64_t generation, Result result) {
     }
     emit mapReady();
   }
-  if (rerun_ || (generation != generation_ && !timer_.isActive())) run_now();
+  if (jobs_.rerun_needed(generation)) run_now();
 }
 
 }  // namespace floorcue::editor
