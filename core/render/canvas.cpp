@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <opencv2/imgproc.hpp>
 
@@ -198,28 +199,32 @@ void Canvas::outline_polygon(const Polygon& polygon, const Rgba& color, int thic
   polyline_px(pts, color, thickness_px, true);
 }
 
-void Canvas::fill_rect(const Rect& rect, const Rgba& color) {
+namespace {
+
+// The pixels of `canvas` a map rectangle covers (those whose centre lies inside); nullopt when
+// its corners are not finite.
+std::optional<cv::Rect> rect_px(const Canvas& canvas, const Rect& rect) {
   const Rect r = rect.normalized();
-  const Eigen::Vector2d tl = to_px({r.x_min_m, r.y_max_m});
-  const Eigen::Vector2d br = to_px({r.x_max_m, r.y_min_m});
-  if (!tl.allFinite() || !br.allFinite()) return;
+  const Eigen::Vector2d tl = canvas.to_px({r.x_min_m, r.y_max_m});
+  const Eigen::Vector2d br = canvas.to_px({r.x_max_m, r.y_min_m});
+  if (!tl.allFinite() || !br.allFinite()) return std::nullopt;
   const int x0 = first_pixel_from(tl.x());
   const int y0 = first_pixel_from(tl.y());
-  fill_rect_px({x0, y0, first_pixel_from(br.x()) - x0, first_pixel_from(br.y()) - y0}, color);
+  return cv::Rect(x0, y0, first_pixel_from(br.x()) - x0, first_pixel_from(br.y()) - y0);
+}
+
+}  // namespace
+
+void Canvas::fill_rect(const Rect& rect, const Rgba& color) {
+  if (const auto px = rect_px(*this, rect)) fill_rect_px(*px, color);
 }
 
 void Canvas::outline_rect(const Rect& rect, const Rgba& color, int thickness_px) {
   // Crisp bands just inside the filled pixels (an antialiased line on a pixel edge would blur
   // over two pixels); at least one pixel wide and high, so thin objects stay visible.
-  const Rect r = rect.normalized();
-  const Eigen::Vector2d tl = to_px({r.x_min_m, r.y_max_m});
-  const Eigen::Vector2d br = to_px({r.x_max_m, r.y_min_m});
-  if (!tl.allFinite() || !br.allFinite()) return;
-  const int x0 = first_pixel_from(tl.x());
-  const int y0 = first_pixel_from(tl.y());
-  outline_rect_px(
-      {x0, y0, std::max(1, first_pixel_from(br.x()) - x0), std::max(1, first_pixel_from(br.y()) - y0)}, color,
-      thickness_px);
+  if (const auto px = rect_px(*this, rect)) {
+    outline_rect_px({px->x, px->y, std::max(1, px->width), std::max(1, px->height)}, color, thickness_px);
+  }
 }
 
 void Canvas::polyline(const std::vector<Point2>& points, const Rgba& color, int thickness_px) {
