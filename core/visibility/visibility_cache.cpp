@@ -1,11 +1,15 @@
 #include "core/visibility/visibility_cache.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
+#include <functional>
+#include <string_view>
 
 #include <zlib.h>
 
 #include "core/common/atomic_write.hpp"
+#include "core/log/atomic_stream.hpp"
 #include "core/common/error.hpp"
 #include "core/visibility/content_hash.hpp"
 
@@ -17,24 +21,56 @@ constexpr char kMagic[8] = {'F', 'C', 'V', 'I', 'S', 'M', 'A', 'P'};
 constexpr size_t kPrefixBytes = 8 + 4 + 8;  // magic, version, file size
 constexpr size_t kChecksumBytes = 4;
 
+// Little-endian fields, handed to `sink` in chunks with a running CRC-32 and byte count, so
+// a cache file is streamed to disk instead of first being assembled in memory.
+using Sink = std::function<void(std::string_view)>;
+
 class Writer {
  public:
+  explicit Writer(Sink sink) : sink_(std::move(sink)) { buf_.reserve(kChunk); }
   void u32(uint32_t v) { le(v, 4); }
   void u64(uint64_t v) { le(v, 8); }
   void i32(int v) { u32(static_cast<uint32_t>(v)); }
   void f64(double v) { u64(std::bit_cast<uint64_t>(v)); }
-  void bytes(const void* p, size_t n) { out_.append(static_cast<const char*>(p), n); }
+  void bytes(const void* p, size_t n) {
+    const auto* c = static_cast<const char*>(p);
+    while (n > 0) {
+      const size_t k = std::min(n, kChunk - buf_.size());
+      buf_.append(c, k);
+      c += k;
+      n -= k;
+      if (buf_.size() == kChunk) flush();
+    }
+  }
   void str(const std::string& s) {
     u32(static_cast<uint32_t>(s.size()));
     bytes(s.data(), s.size());
   }
-  std::string& out() { return out_; }
+  [[nodiscard]] uint64_t size() const { return written_ + buf_.size(); }
+  // CRC-32 of everything written so far (handed to the sink first).
+  [[nodiscard]] uint32_t crc() {
+    flush();
+    return static_cast<uint32_t>(crc_);
+  }
 
  private:
+  static constexpr size_t kChunk = size_t{1} << 16;
   void le(uint64_t v, int n) {
-    for (int i = 0; i < n; ++i) out_.push_back(static_cast<char>(static_cast<uint8_t>(v >> (8 * i))));
+    char b[8];
+    for (int i = 0; i < n; ++i) b[i] = static_cast<char>(static_cast<uint8_t>(v >> (8 * i)));
+    bytes(b, static_cast<size_t>(n));
   }
-  std::string out_;
+  void flush() {
+    if (buf_.empty()) return;
+    crc_ = crc32(crc_, reinterpret_cast<const Bytef*>(buf_.data()), static_cast<uInt>(buf_.size()));
+    sink_(buf_);
+    written_ += buf_.size();
+    buf_.clear();
+  }
+  Sink sink_;
+  std::string buf_;
+  uint64_t written_ = 0;
+  uLong crc_ = crc32(0L, Z_NULL, 0);
 };
 
 class Reader {
@@ -107,10 +143,31 @@ void write_level(Writer& w, const VisibilityMap& vis) {
     w.u64(b.size());
     w.bytes(b.data(), b.size());
   }
-  std::string& out = w.out();
-  for (uint32_t o : l.offsets) {
-    for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>(static_cast<uint8_t>(o >> (8 * i))));
+  if constexpr (std::endian::native == std::endian::little) {
+    w.bytes(l.offsets.data(), l.offsets.size() * sizeof(uint32_t));
+  } else {
+    for (uint32_t o : l.offsets) w.u32(o);
   }
+}
+
+// The whole file: magic, version, size, levels, CRC-32 of all before it. The size is known
+// only after writing, so a first pass counts (one level's layout copy at a time either way).
+void write_cache(const std::vector<VisibilityMap>& levels, const Sink& sink) {
+  const auto write_all = [&](Writer& w, uint64_t size) {
+    w.bytes(kMagic, 8);
+    w.u32(kVisibilityCacheVersion);
+    w.u64(size);
+    w.u32(static_cast<uint32_t>(levels.size()));
+    for (const VisibilityMap& v : levels) write_level(w, v);
+  };
+  Writer count([](std::string_view) {});
+  write_all(count, 0);
+  Writer w(sink);
+  write_all(w, count.size() + kChecksumBytes);
+  const uint32_t crc = w.crc();
+  char b[4];
+  for (int i = 0; i < 4; ++i) b[i] = static_cast<char>(static_cast<uint8_t>(crc >> (8 * i)));
+  sink(std::string_view(b, 4));
 }
 
 ClassSlots read_slots(Reader& r) {
@@ -191,17 +248,8 @@ std::vector<VisibilityMap> parse_checked(std::string_view bytes) {
 }  // namespace
 
 std::string serialize_visibility(const std::vector<VisibilityMap>& levels) {
-  Writer w;
-  w.bytes(kMagic, 8);
-  w.u32(kVisibilityCacheVersion);
-  w.u64(0);  // file size, patched below
-  w.u32(static_cast<uint32_t>(levels.size()));
-  for (const VisibilityMap& v : levels) write_level(w, v);
-  std::string& out = w.out();
-  const uint64_t size = out.size() + kChecksumBytes;
-  for (int i = 0; i < 8; ++i) out[12 + static_cast<size_t>(i)] = static_cast<char>(static_cast<uint8_t>(size >> (8 * i)));
-  const uint32_t crc = crc_of(out);
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>(static_cast<uint8_t>(crc >> (8 * i))));
+  std::string out;
+  write_cache(levels, [&out](std::string_view bytes) { out.append(bytes); });
   return out;
 }
 
@@ -214,7 +262,10 @@ std::vector<VisibilityMap> parse_visibility(std::string_view bytes, const std::s
 }
 
 void save_visibility_cache(const std::filesystem::path& file, const std::vector<VisibilityMap>& levels) {
-  write_file_atomic(file, serialize_visibility(levels));
+  // Streamed: a map of several MB is not held a second time as the file's bytes.
+  AtomicStream out(file, false);
+  write_cache(levels, [&out](std::string_view bytes) { out.write(bytes); });
+  out.commit();
 }
 
 std::vector<VisibilityMap> load_visibility_cache(const std::filesystem::path& file) {

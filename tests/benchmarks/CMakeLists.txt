@@ -6,6 +6,7 @@ foreach(src ${FLOORCUE_BENCHMARKS})
   target_link_libraries(${name} PRIVATE floorcue_core)
   # Default place of the real data set: ../shared/data beside the checkout.
   target_compile_definitions(${name} PRIVATE FLOORCUE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
-                                             FLOORCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                                             FLOORCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             FLOORCUE_CLI_BINARY="$<TARGET_FILE:floorcue>")
   floorcue_set_warnings(${name})
 endforeach()
