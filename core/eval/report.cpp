@@ -58,7 +58,6 @@ Json run_json(const EvaluationResult& result, const EvaluatedRun& r, const std::
   j["ate_rad"] = optional_number(r.metrics.ate_rad);
   j["diverged_fraction"] = round_to(r.metrics.diverged_fraction, 6);
   j["estimates"] = r.metrics.estimates;
-  j["wall_s"] = round_to(r.wall_s, 3);
   j["trajectory"] = dir.empty() ? r.tum.generic_string() : r.tum.lexically_relative(dir).generic_string();
   return j;
 }
@@ -189,14 +188,13 @@ void markdown_methods(std::ostringstream& out, const EvaluationResult& r) {
 
 void markdown_runs(std::ostringstream& out, const EvaluationResult& r) {
   out << "\n## Runs\n\n| Log | Method | Run | Seed | Success | Convergence (s) | ATE (m) | ATE (rad) | "
-         "Diverged "
-         "| Wall (s) |\n|---|---|---|---|---|---|---|---|---|---|\n";
+         "Diverged |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const EvaluatedRun& run : r.results) {
     const RunMetrics& m = run.metrics;
     out << "| " << r.logs[run.log].name << " | " << to_string(run.method) << " | " << run.run << " | "
         << run.seed << " | " << (m.success ? "yes" : "no") << " | " << format_number(m.convergence_s, 2)
         << " | " << format_number(m.ate_m, 3) << " | " << format_number(m.ate_rad, 3) << " | "
-        << format_number(100 * m.diverged_fraction, 2) << "% | " << format_number(run.wall_s, 2) << " |\n";
+        << format_number(100 * m.diverged_fraction, 2) << "% |\n";
   }
   out << "\nRoom classifiers (hmcl, hsmcl):\n\n";
   for (const EvaluatedLog& l : r.logs) {
@@ -205,6 +203,23 @@ void markdown_runs(std::ostringstream& out, const EvaluationResult& r) {
 }
 
 }  // namespace
+
+Json evaluation_timings_json(const EvaluationResult& result) {
+  Json j;
+  j["format"] = kEvalTimingsFormat;
+  j["version"] = 1;
+  double total_s = 0.0;
+  j["runs"] = Json::array();
+  for (const EvaluatedRun& r : result.results) {
+    j["runs"].push_back({{"log", result.logs[r.log].name},
+                         {"method", to_string(r.method)},
+                         {"run", r.run},
+                         {"wall_s", round_to(r.wall_s, 3)}});
+    total_s += r.wall_s;
+  }
+  j["total_wall_s"] = round_to(total_s, 3);
+  return j;
+}
 
 std::string evaluation_markdown(const EvaluationResult& result) {
   std::ostringstream out;
@@ -223,6 +238,10 @@ void write_evaluation_report(const EvaluationResult& result, const SemanticMap& 
   require_schema(doc, "eval-report.schema.json", (report_dir / "report.json").string(), text);
   write_file_atomic(report_dir / "report.json", text);
   write_file_atomic(report_dir / "report.md", evaluation_markdown(result));
+  const Json timings = evaluation_timings_json(result);
+  const std::string timings_text = dump_canonical(timings);
+  require_schema(timings, "eval-timings.schema.json", (report_dir / "timings.json").string(), timings_text);
+  write_file_atomic(report_dir / "timings.json", timings_text);
   for (size_t l = 0; l < result.logs.size(); ++l) {
     const std::string& name = result.logs[l].name;
     write_png(report_dir / ("trajectories-" + name + ".png"), plot_trajectories(map, result, l));

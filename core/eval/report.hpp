@@ -13,11 +13,15 @@
 namespace floorcue {
 
 inline constexpr const char* kEvalReportFormat = "floorcue-eval-report";
-inline constexpr int kEvalReportVersion = 1;
+// Version 2: the wall-clock times moved to timings.json, so that report.json and report.md are
+// the same bytes for the same inputs, however and wherever the runs ran.
+inline constexpr int kEvalReportVersion = 2;
+inline constexpr const char* kEvalTimingsFormat = "floorcue-eval-timings";
 
 // report.json (schemas/eval-report.schema.json): parameters, logs, every run, aggregates per
 // method and per (log, method). Undefined values (no convergence, no successful run) are
-// null. Trajectory paths are written relative to `report_dir`.
+// null. Trajectory paths are written relative to `report_dir`. No wall-clock time: the same
+// inputs give the same bytes (one process, several threads, or shards merged).
 [[nodiscard]] nlohmann::ordered_json evaluation_json(const EvaluationResult& result,
                                                      const std::filesystem::path& report_dir);
 
@@ -25,7 +29,11 @@ inline constexpr int kEvalReportVersion = 1;
 // sequence), Table V (the ablation), then every run.
 [[nodiscard]] std::string evaluation_markdown(const EvaluationResult& result);
 
-// Writes report.json, report.md and the plots (trajectories-<log>.png, error-<log>.png,
+// timings.json (schemas/eval-timings.schema.json): each run's wall-clock time and their sum, the
+// only part of a report that differs between two evaluations of the same inputs.
+[[nodiscard]] nlohmann::ordered_json evaluation_timings_json(const EvaluationResult& result);
+
+// Writes report.json, report.md, timings.json and the plots (trajectories-<log>.png, error-<log>.png,
 // success.png) into `report_dir`, each file atomically. Used by `floorcue evaluate` and the editor.
 void write_evaluation_report(const EvaluationResult& result, const SemanticMap& map,
                              const std::filesystem::path& report_dir);

@@ -95,13 +95,6 @@ TEST(EvaluateCmd, BadInputIsAClearErrorWithExitTwo) {
   EXPECT_FALSE(fs::exists(tmp / "rep" / "report.json"));
 }
 
-// report.json without the wall-clock times, which differ from run to run.
-std::string report_without_times(const fs::path& file) {
-  auto doc = parse_json(test::read_text(file), file.string());
-  for (auto& run : doc["runs"]) run.erase("wall_s");
-  return doc.dump();
-}
-
 TEST(EvaluateCmd, RunsTheLocalizerAndWritesTheSameReportOnAnyThreadCount) {
   TempDir tmp;
   const fs::path map = test::write_office_map(tmp.path());
@@ -114,8 +107,12 @@ TEST(EvaluateCmd, RunsTheLocalizerAndWritesTheSameReportOnAnyThreadCount) {
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   EXPECT_NE(r1.err.find("leave-one-log-out"), std::string::npos) << r1.err;
   EXPECT_NE(r1.out.find("hsmcl"), std::string::npos) << r1.out;
-  EXPECT_EQ(report_without_times(tmp / "rep1" / "report.json"),
-            report_without_times(tmp / "rep2" / "report.json"));
+  // The wall-clock times are in timings.json: the report is the same bytes.
+  EXPECT_EQ(test::read_text(tmp / "rep1" / "report.json"), test::read_text(tmp / "rep2" / "report.json"));
+  EXPECT_EQ(test::read_text(tmp / "rep1" / "report.md"), test::read_text(tmp / "rep2" / "report.md"));
+  EXPECT_TRUE(schema_violations(parse_json(test::read_text(tmp / "rep1" / "timings.json"), "timings.json"),
+                                "eval-timings.schema.json")
+                  .empty());
   for (const char* tum : {"corridor-mcl-0.tum", "corridor-hsmcl-1.tum", "office-a-mcl-1.tum"}) {
     EXPECT_EQ(test::read_text(tmp / "rep1" / "runs" / tum), test::read_text(tmp / "rep2" / "runs" / tum))
         << tum;
