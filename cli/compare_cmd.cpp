@@ -3,12 +3,14 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "cli/commands.hpp"
 #include "cli/evaluate_cmd.hpp"
 #include "cli/map_input.hpp"
 #include "core/common/error.hpp"
 #include "core/eval/compare.hpp"
+#include "core/eval/compare_shard.hpp"
 #include "core/eval/report.hpp"
 #include "core/sim/simulator.hpp"
 
@@ -28,6 +30,12 @@ struct CompareCmdOptions {
   uint64_t sim_seed = 1;
   double duration_s = 120.0;
   std::string world;
+  std::string shard;  // "K/N": one slice of both maps' runs, a partial result for `compare merge`
+};
+
+struct CompareMergeOptions {
+  std::vector<std::string> partials;
+  std::string output;
 };
 
 // N logs of the robot driving through one world (a map standing for the true building, its
@@ -79,35 +87,62 @@ void print_rows(const Comparison& c) {
   }
 }
 
+void print_comparison(const Comparison& c, const CompareOptions& options) {
+  write_comparison_report(c, options);
+  print_rows(c);
+  std::printf("%s\n", c.verdict.c_str());
+  std::printf("report: %s\n", (options.output_dir / "compare.md").string().c_str());
+}
+
 int run_compare(const CompareCmdOptions& o) {
+  if (o.map_a.empty() || o.map_b.empty())
+    throw Error("compare needs MAP_A MAP_B (or: compare merge PART... -o DIR)");
   if (o.output.empty()) throw Error("compare needs -o REPORT_DIR");
   std::vector<std::filesystem::path> logs(o.logs.begin(), o.logs.end());
   if (logs.empty() && o.simulate <= 0) throw Error("compare needs --logs LOG... or --simulate N");
   if (!logs.empty() && o.simulate > 0) throw Error("give either --logs or --simulate, not both");
+  if (!o.shard.empty() && o.simulate > 0) {
+    throw Error(
+        "--shard needs --logs: simulate the logs first (floorcue simulate), so that every shard reads the "
+        "same files");
+  }
+  const std::optional<Shard> shard = o.shard.empty() ? std::nullopt : std::optional(parse_shard(o.shard));
   if (logs.empty()) logs = simulate_logs(o);
   const SemanticMap a = load_localization_map(o.map_a);
   const SemanticMap b = load_localization_map(o.map_b);
   CompareOptions options;
   options.output_dir = o.output;
   options.evaluation = evaluation_options(o.flags, b, {});
-  const Comparison c = compare_maps({&a, o.map_a}, {&b, o.map_b}, logs, options);
-  write_comparison_report(c, options);
-  print_rows(c);
-  std::printf("%s\n", c.verdict.c_str());
-  std::printf("report: %s\n", (std::filesystem::path(o.output) / "compare.md").string().c_str());
+  if (shard) {
+    const std::filesystem::path part = run_compare_shard({&a, o.map_a}, {&b, o.map_b}, logs, options, *shard);
+    std::printf("shard %s of the comparison\npartial result: %s\n", shard->to_string().c_str(),
+                part.string().c_str());
+    return kExitOk;
+  }
+  print_comparison(compare_maps({&a, o.map_a}, {&b, o.map_b}, logs, options), options);
+  return kExitOk;
+}
+
+// `compare merge PART... -o DIR`: the comparison from its shards' partial results.
+int run_compare_merge(const CompareMergeOptions& o) {
+  CompareOptions options;
+  options.output_dir = o.output;
+  const std::vector<std::filesystem::path> parts(o.partials.begin(), o.partials.end());
+  const Comparison c = merge_compare_partials(parts, load_localization_map, options);
+  print_comparison(c, options);
   return kExitOk;
 }
 
 void register_compare(CLI::App& app, Runner& run) {
   auto o = std::make_shared<CompareCmdOptions>();
+  auto m = std::make_shared<CompareMergeOptions>();
   CLI::App* sub = app.add_subcommand("compare",
                                      "Localize the same logs with two maps and the same seeds, and report "
                                      "the change in success rate, ATE and "
                                      "convergence time, overall and per room (docs/evaluation.md)");
-  sub->add_option("map_a", o->map_a, "The reference map (e.g. before an edit)")->required();
+  sub->add_option("map_a", o->map_a, "The reference map (e.g. before an edit)");
   sub->add_option("map_b", o->map_b,
-                  "The map to judge (e.g. after an edit); its rooms group the per-room rows")
-      ->required();
+                  "The map to judge (e.g. after an edit); its rooms group the per-room rows");
   sub->add_option("--logs", o->logs, "Logs with ground truth, recorded on both maps' level");
   sub->add_option(
          "--simulate", o->simulate,
@@ -118,10 +153,25 @@ void register_compare(CLI::App& app, Runner& run) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--world", o->world,
                   "With --simulate: the map that stands for the true building (default MAP_B)");
-  sub->add_option("-o,--output", o->output, "Report folder: compare.json, compare.md, a/ and b/ reports")
-      ->required();
+  sub->add_option("-o,--output", o->output, "Report folder: compare.json, compare.md, a/ and b/ reports");
+  sub->add_option("--shard", o->shard,
+                  "K/N, with --logs: run only the K-th of N slices of both maps' runs and write "
+                  "DIR/part-K-of-N.json; `compare merge` makes the report (docs/evaluation.md)");
   add_evaluation_flags(*sub, o->flags, /*with_seed=*/false);  // --seed is the simulator's
-  sub->callback([o, &run] { run = [o] { return run_compare(*o); }; });
+  CLI::App* merge = sub->add_subcommand(
+      "merge",
+      "The report of a sharded comparison from its partial results (all N of them), the same as one "
+      "unsharded run would write");
+  merge->add_option("partials", m->partials, "part-K-of-N.json files of compare --shard")->required();
+  merge->add_option("-o,--output", m->output, "Report folder: compare.json, compare.md, a/ and b/ reports")
+      ->required();
+  sub->callback([o, m, merge, &run] {
+    if (merge->parsed()) {
+      run = [m] { return run_compare_merge(*m); };
+    } else {
+      run = [o] { return run_compare(*o); };
+    }
+  });
 }
 
 }  // namespace

@@ -13,7 +13,9 @@
 #include "cli/map_input.hpp"
 #include "core/common/error.hpp"
 #include "core/eval/log_truth.hpp"
+#include "core/eval/partial.hpp"
 #include "core/eval/report.hpp"
+#include "core/eval/shard.hpp"
 #include "core/eval/summary.hpp"
 #include "core/localization/localization_map.hpp"
 #include "core/log/tum_trajectory.hpp"
@@ -27,7 +29,13 @@ struct EvaluateOptions {
   std::string estimate;
   bool json = false;
   std::string output;
+  std::string shard;  // "K/N": run only that slice of the runs, write a partial result
   EvaluationFlags flags;
+};
+
+struct MergeOptions {
+  std::vector<std::string> partials;
+  std::string output;
 };
 
 void print_metrics(const RunMetrics& m, const std::string& estimate, const std::string& log) {
@@ -79,14 +87,32 @@ void print_method_summary(const EvaluationResult& r) {
   }
 }
 
+// --shard K/N: the runs of one slice, DIR/part-K-of-N.json for `evaluate merge`.
+int run_evaluate_shard(const EvaluateOptions& o, const SemanticMap& map, const EvaluationOptions& options,
+                       const std::vector<std::filesystem::path>& logs) {
+  const Shard shard = parse_shard(o.shard);
+  const ShardRun s = run_evaluation_shard(map, o.inputs[0], logs, options, shard, o.output);
+  const size_t first = s.result.results.empty() ? 0 : s.result.results.front().job + 1;
+  std::printf("shard %s: %zu of %zu runs (%zu..%zu)\n", shard.to_string().c_str(), s.result.results.size(),
+              s.result.planned_runs, first, first + s.result.results.size() - (first > 0 ? 1 : 0));
+  std::printf("partial result: %s\n", s.partial.string().c_str());
+  return kExitOk;
+}
+
 int run_evaluate(const EvaluateOptions& o) {
-  if (!o.estimate.empty()) return run_score_estimate(o);
+  if (!o.estimate.empty()) {
+    if (!o.shard.empty())
+      throw Error("--shard splits the runs of MAP LOG...; it does not go with --estimate");
+    return run_score_estimate(o);
+  }
   if (o.inputs.size() < 2) throw Error("evaluate needs MAP LOG... (or --estimate EST.tum LOG)");
   if (o.output.empty()) throw Error("evaluate MAP LOG... needs -o REPORT_DIR");
   const std::filesystem::path dir(o.output);
+  if (!o.shard.empty()) (void)parse_shard(o.shard);  // a bad K/N before any work
   const SemanticMap map = load_localization_map(o.inputs[0]);
   const EvaluationOptions options = evaluation_options(o.flags, map, dir / "runs");
   const std::vector<std::filesystem::path> logs(o.inputs.begin() + 1, o.inputs.end());
+  if (!o.shard.empty()) return run_evaluate_shard(o, map, options, logs);
   const EvaluationResult result = run_evaluation(map, o.inputs[0], logs, options);
   write_evaluation_report(result, map, dir);
   print_method_summary(result);
@@ -94,20 +120,51 @@ int run_evaluate(const EvaluateOptions& o) {
   return kExitOk;
 }
 
+// `evaluate merge PART... -o DIR`: the report of the whole evaluation from its shards.
+int run_evaluate_merge(const MergeOptions& o) {
+  const std::filesystem::path dir(o.output);
+  const std::vector<std::filesystem::path> parts(o.partials.begin(), o.partials.end());
+  SemanticMap map;
+  const EvaluationResult result = merge_evaluation_partials(parts, load_localization_map, dir, map);
+  write_evaluation_report(result, map, dir);
+  print_method_summary(result);
+  std::printf("merged %zu partial results: %zu runs\n", parts.size(), result.results.size());
+  std::printf("report:  %s\n", (dir / "report.md").string().c_str());
+  return kExitOk;
+}
+
 void register_evaluate(CLI::App& app, Runner& run) {
   auto o = std::make_shared<EvaluateOptions>();
+  auto m = std::make_shared<MergeOptions>();
   CLI::App* sub =
       app.add_subcommand("evaluate",
                          "Success rate, convergence time and ATE (paper Sec. IV-B): of one TUM trajectory "
                          "(--estimate EST LOG), or "
                          "of the localizer run over logs (MAP LOG... -o DIR; docs/evaluation.md)");
-  sub->add_option("inputs", o->inputs, "MAP LOG... (or, with --estimate, one LOG with ground truth)")
-      ->required();
+  sub->add_option("inputs", o->inputs, "MAP LOG... (or, with --estimate, one LOG with ground truth)");
   sub->add_option("--estimate", o->estimate, "A TUM trajectory to score against the LOG's ground truth");
   sub->add_flag("--json", o->json, "With --estimate: one JSON object on stdout");
   sub->add_option("-o,--output", o->output, "Report folder (report.json, report.md, plots, runs/)");
+  sub->add_option("--shard", o->shard,
+                  "K/N: run only the K-th of N slices of the (log, method, run) runs and write "
+                  "DIR/part-K-of-N.json; `evaluate merge` makes the report (docs/evaluation.md)");
   add_evaluation_flags(*sub, o->flags);
-  sub->callback([o, &run] { run = [o] { return run_evaluate(*o); }; });
+  CLI::App* merge = sub->add_subcommand(
+      "merge",
+      "The report of a sharded evaluation from its partial results (all N of them), the same as one "
+      "unsharded run would write");
+  merge->add_option("partials", m->partials, "part-K-of-N.json files of evaluate --shard")->required();
+  merge
+      ->add_option("-o,--output", m->output,
+                   "Report folder (report.json, report.md, timings.json, plots, runs/)")
+      ->required();
+  sub->callback([o, m, merge, &run] {
+    if (merge->parsed()) {
+      run = [m] { return run_evaluate_merge(*m); };
+    } else {
+      run = [o] { return run_evaluate(*o); };
+    }
+  });
 }
 
 // "\rruns: 3/40" on a terminal.

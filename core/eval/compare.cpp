@@ -123,20 +123,26 @@ std::string comparison_verdict(const ComparisonRow& overall, const CompareOption
 Comparison compare_maps(const MapUnderTest& map_a, const MapUnderTest& map_b,
                         const std::vector<std::filesystem::path>& logs, const CompareOptions& options) {
   if (map_a.map == nullptr || map_b.map == nullptr) throw Error("compare needs two maps");
-  Comparison c;
   EvaluationOptions o = options.evaluation;
   o.runs_dir = options.output_dir / "a" / "runs";
-  c.a = run_evaluation(*map_a.map, map_a.path, logs, o);
-  write_evaluation_report(c.a, *map_a.map, options.output_dir / "a");
+  EvaluationResult a = run_evaluation(*map_a.map, map_a.path, logs, o);
+  write_evaluation_report(a, *map_a.map, options.output_dir / "a");
   o.runs_dir = options.output_dir / "b" / "runs";
-  c.b = run_evaluation(*map_b.map, map_b.path, logs, o);
-  write_evaluation_report(c.b, *map_b.map, options.output_dir / "b");
+  EvaluationResult b = run_evaluation(*map_b.map, map_b.path, logs, o);
+  write_evaluation_report(b, *map_b.map, options.output_dir / "b");
+  return compare_results(std::move(a), std::move(b), *map_b.map, options);
+}
 
+Comparison compare_results(EvaluationResult a, EvaluationResult b, const SemanticMap& map_b,
+                           const CompareOptions& options) {
+  Comparison c;
+  c.a = std::move(a);
+  c.b = std::move(b);
   c.overall = row("all runs", select_runs(c.a), select_runs(c.b));
   for (const Method m : c.a.methods) {
     c.methods.push_back(row(to_string(m), select_runs(c.a, m), select_runs(c.b, m)));
   }
-  c.rooms = room_rows(c, *map_b.map);
+  c.rooms = room_rows(c, map_b);
   c.verdict = comparison_verdict(c.overall, options);
   return c;
 }

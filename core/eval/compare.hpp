@@ -54,6 +54,11 @@ struct Comparison {
                                       const std::vector<std::filesystem::path>& logs,
                                       const CompareOptions& options);
 
+// The rows and the verdict of two evaluations of the same logs with the same seeds (MAP_A's in
+// `a`, MAP_B's in `b`; MAP_B's rooms group the per-room rows). compare_maps and `compare merge`.
+[[nodiscard]] Comparison compare_results(EvaluationResult a, EvaluationResult b, const SemanticMap& map_b,
+                                         const CompareOptions& options);
+
 // The verdict line for the overall row, e.g. "MAP_B localizes better: success +20 pp, ATE -0.030 m,
 // convergence -4.1 s", or "no significant change: ...".
 [[nodiscard]] std::string comparison_verdict(const ComparisonRow& overall, const CompareOptions& options);

@@ -92,22 +92,6 @@ std::vector<RoomClassifier> room_classifiers(const SemanticMap& map, std::vector
   return out;
 }
 
-std::vector<EvaluatedLog> read_logs(const std::vector<std::filesystem::path>& paths) {
-  if (paths.empty()) throw Error("no log to evaluate");
-  std::vector<EvaluatedLog> logs;
-  std::set<std::string> names;
-  for (const auto& p : paths) {
-    EvaluatedLog l;
-    l.path = p;
-    l.truth = read_log_truth(p);
-    l.name = log_stem(p);
-    for (int k = 2; names.count(l.name) > 0; ++k) l.name = log_stem(p) + "-" + std::to_string(k);
-    names.insert(l.name);
-    logs.push_back(std::move(l));
-  }
-  return logs;
-}
-
 struct Shared {
   const SemanticMap& map;
   const EvaluationOptions& options;
@@ -137,25 +121,6 @@ void run_one(const Shared& s, EvaluatedRun& r) {
   r.metrics = evaluate_trajectory(r.estimate, log.truth.ground_truth, log.truth.span, s.options.metrics);
 }
 
-// Every (log, method, run) in report order, with its seed and trajectory file.
-std::vector<EvaluatedRun> plan_runs(const std::vector<EvaluatedLog>& logs, const EvaluationOptions& options) {
-  std::vector<EvaluatedRun> out;
-  for (size_t l = 0; l < logs.size(); ++l) {
-    for (const Method m : options.methods) {
-      for (int r = 0; r < options.runs; ++r) {
-        EvaluatedRun run;
-        run.log = l;
-        run.method = m;
-        run.run = r;
-        run.seed = options.localizer.seed + static_cast<uint64_t>(r);
-        run.tum = options.runs_dir / (logs[l].name + "-" + to_string(m) + "-" + std::to_string(r) + ".tum");
-        out.push_back(std::move(run));
-      }
-    }
-  }
-  return out;
-}
-
 // Runs jobs [0, n) over `threads` workers; the first error stops the others and is rethrown.
 void parallel_for(size_t n, int threads, const std::function<void(size_t)>& job) {
   std::atomic<size_t> next{0};
@@ -182,6 +147,42 @@ void parallel_for(size_t n, int threads, const std::function<void(size_t)>& job)
 }
 
 }  // namespace
+
+std::vector<EvaluatedLog> read_evaluated_logs(const std::vector<std::filesystem::path>& paths) {
+  if (paths.empty()) throw Error("no log to evaluate");
+  std::vector<EvaluatedLog> logs;
+  std::set<std::string> names;
+  for (const auto& p : paths) {
+    EvaluatedLog l;
+    l.path = p;
+    l.truth = read_log_truth(p);
+    l.name = log_stem(p);
+    for (int k = 2; names.count(l.name) > 0; ++k) l.name = log_stem(p) + "-" + std::to_string(k);
+    names.insert(l.name);
+    logs.push_back(std::move(l));
+  }
+  return logs;
+}
+
+std::vector<EvaluatedRun> plan_runs(const std::vector<EvaluatedLog>& logs, const std::vector<Method>& methods,
+                                    int runs, uint64_t seed, const std::filesystem::path& runs_dir) {
+  std::vector<EvaluatedRun> out;
+  for (size_t l = 0; l < logs.size(); ++l) {
+    for (const Method m : methods) {
+      for (int r = 0; r < runs; ++r) {
+        EvaluatedRun run;
+        run.job = out.size();
+        run.log = l;
+        run.method = m;
+        run.run = r;
+        run.seed = seed + static_cast<uint64_t>(r);
+        run.tum = runs_dir / (logs[l].name + "-" + to_string(m) + "-" + std::to_string(r) + ".tum");
+        out.push_back(std::move(run));
+      }
+    }
+  }
+  return out;
+}
 
 std::vector<Method> methods_from_list(const std::string& list) {
   std::vector<Method> out;
@@ -213,15 +214,24 @@ EvaluationResult run_evaluation(const SemanticMap& map, const std::filesystem::p
   result.localizer = options.localizer;
   result.localizer.threads = 1;
   result.metrics = options.metrics;
-  result.logs = read_logs(logs);
+  result.logs = read_evaluated_logs(logs);
+  result.results =
+      plan_runs(result.logs, options.methods, options.runs, options.localizer.seed, options.runs_dir);
+  result.planned_runs = result.results.size();
+  if (options.run_job) {
+    std::erase_if(result.results, [&](const EvaluatedRun& r) { return !options.run_job(r.job); });
+  }
 
+  // A shard without a semantic run needs no visibility. The room classifiers are made in every
+  // shard: each log's note on where its classifier came from is part of the report.
   std::optional<BearingMasks> visibility;
-  if (any_method(options, uses_semantics)) visibility = shared_visibility(map, map_path, options);
+  const bool semantic_runs = std::any_of(result.results.begin(), result.results.end(),
+                                         [](const EvaluatedRun& r) { return uses_semantics(r.method); });
+  if (semantic_runs) visibility = shared_visibility(map, map_path, options);
   std::vector<RoomClassifier> rooms;
   if (any_method(options, uses_rooms)) rooms = room_classifiers(map, result.logs, options);
 
   std::filesystem::create_directories(options.runs_dir);
-  result.results = plan_runs(result.logs, options);
   const Shared shared{map, options, result.logs, visibility ? &*visibility : nullptr, rooms};
   const int threads = options.threads > 0
                           ? options.threads

@@ -37,6 +37,9 @@ struct EvaluationOptions {
   std::function<void(double fraction, double t_s)> on_replay_progress;
   std::function<void(double t_s, const ParticleSet& particles)> on_particles;
   double particles_every_s = 1.0;
+  // Which of the planned runs to run (a shard, core/eval/shard.hpp): job j is the j-th run in
+  // report order (log, method, run). None = every run.
+  std::function<bool(size_t job)> run_job;
 };
 
 struct EvaluatedLog {
@@ -47,6 +50,7 @@ struct EvaluatedLog {
 };
 
 struct EvaluatedRun {
+  size_t job = 0;  // index in the full plan of runs, in report order
   size_t log = 0;  // index into EvaluationResult::logs
   Method method = Method::kMcl;
   int run = 0;
@@ -66,6 +70,7 @@ struct EvaluationResult {
   LocalizerConfig localizer;
   MetricsConfig metrics;
   std::vector<EvaluatedRun> results;  // ordered by log, method, run: the same on any thread count
+  size_t planned_runs = 0;            // logs x methods x runs; results holds fewer only for a shard (run_job)
 };
 
 // Runs the evaluation. The visibility map is built (or read from the cache) once and shared
@@ -73,6 +78,16 @@ struct EvaluationResult {
 [[nodiscard]] EvaluationResult run_evaluation(const SemanticMap& map, const std::filesystem::path& map_path,
                                               const std::vector<std::filesystem::path>& logs,
                                               const EvaluationOptions& options);
+
+// The logs as an evaluation names them (file stems, made unique) with their ground truth.
+// floorcue::Error for a log that cannot be read or has no ground truth.
+[[nodiscard]] std::vector<EvaluatedLog> read_evaluated_logs(const std::vector<std::filesystem::path>& paths);
+
+// Every (log, method, run) in report order, with its job index, seed (seed + run) and
+// trajectory file <runs_dir>/<log>-<method>-<run>.tum.
+[[nodiscard]] std::vector<EvaluatedRun> plan_runs(const std::vector<EvaluatedLog>& logs,
+                                                  const std::vector<Method>& methods, int runs, uint64_t seed,
+                                                  const std::filesystem::path& runs_dir);
 
 // "mcl,hsmcl" -> methods; floorcue::Error for an unknown or repeated name.
 [[nodiscard]] std::vector<Method> methods_from_list(const std::string& list);
