@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "core/common/build_info.hpp"
 #include "core/common/error.hpp"
 
 namespace floorcue::cli {
@@ -24,7 +25,8 @@ int run_cli(int argc, const char* const* argv) {
       "in Floor Plan Maps\").\n\nExit codes: 0 success, 1 findings or failed checks, 2 usage or I/O errors.",
       "floorcue"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "floorcue 0.1.0");
+  app.set_version_flag("--version", version_text(),
+                       "The version, the git commit and the optional parts built in");
   Runner run;
   auto commands = registry();
   std::stable_sort(commands.begin(), commands.end(),

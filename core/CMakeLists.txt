@@ -68,7 +68,14 @@ add_custom_command(
   DEPENDS ${FLOORCUE_SCHEMAS} "${PROJECT_SOURCE_DIR}/cmake/EmbedSchemas.cmake"
   COMMENT "Embedding JSON Schemas")
 
-add_library(floorcue_core STATIC ${FLOORCUE_CORE_SOURCES} "${FLOORCUE_SCHEMA_CPP}")
+# `floorcue --version`: the project version and the git commit at configure time.
+include(FloorcueGitCommit)
+floorcue_git_commit(FLOORCUE_GIT_COMMIT "${PROJECT_SOURCE_DIR}")
+message(STATUS "floorcue ${PROJECT_VERSION}, commit ${FLOORCUE_GIT_COMMIT}")
+set(FLOORCUE_VERSION_CPP "${CMAKE_CURRENT_BINARY_DIR}/build_version.cpp")
+configure_file(common/build_version.cpp.in "${FLOORCUE_VERSION_CPP}" @ONLY)
+
+add_library(floorcue_core STATIC ${FLOORCUE_CORE_SOURCES} "${FLOORCUE_SCHEMA_CPP}" "${FLOORCUE_VERSION_CPP}")
 target_include_directories(floorcue_core PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(floorcue_core PUBLIC Eigen3::Eigen OpenCV::minimal nlohmann_json::nlohmann_json
                                           Threads::Threads

@@ -9,7 +9,8 @@ target_compile_definitions(floorcue_test_support PUBLIC
   FLOORCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FLOORCUE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   FLOORCUE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  FLOORCUE_CLI_BINARY="$<TARGET_FILE:floorcue>")
+  FLOORCUE_CLI_BINARY="$<TARGET_FILE:floorcue>"
+  FLOORCUE_TEST_PROJECT_VERSION="${PROJECT_VERSION}")
 floorcue_set_warnings(floorcue_test_support)
 
 function(floorcue_add_test_binary name dir)
@@ -38,3 +39,8 @@ add_subdirectory(fuzz)
 if(FLOORCUE_BUILD_EDITOR AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt")
   add_subdirectory(editor)
 endif()
+
+# `floorcue --version`'s commit, in and outside a git checkout.
+add_test(NAME cmake.git_commit COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+         -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/git-commit-test -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_commit_test.cmake)
+
