@@ -44,3 +44,16 @@ endif()
 add_test(NAME cmake.git_commit COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/git-commit-test -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_commit_test.cmake)
 
+
+# Sharded evaluation on the two engines of docs/cluster/: GNU parallel and a Slurm job array.
+foreach(engine parallel slurm)
+  set(name gnu_parallel)
+  if(engine STREQUAL "slurm")
+    set(name slurm_array)
+  endif()
+  add_test(NAME cluster.${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/test_${engine}.sh $<TARGET_FILE:floorcue>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cluster-${engine})
+  set_tests_properties(cluster.${name} PROPERTIES TIMEOUT 300)
+endforeach()
+
