@@ -11,6 +11,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(FloorcueOptions)
+include(GNUInstallDirs)
 
 option(FLOORCUE_BUILD_EDITOR "Build the Qt6 editor" ON)
 option(FLOORCUE_BUILD_TESTS "Build the tests" ON)
@@ -44,3 +45,5 @@ if(FLOORCUE_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)
   add_subdirectory(tests/benchmarks)
 endif()
+# `cpack -G DEB`: the Debian package (README "Install").
+include(FloorcuePackaging)

@@ -76,11 +76,15 @@ set(FLOORCUE_VERSION_CPP "${CMAKE_CURRENT_BINARY_DIR}/build_version.cpp")
 configure_file(common/build_version.cpp.in "${FLOORCUE_VERSION_CPP}" @ONLY)
 
 add_library(floorcue_core STATIC ${FLOORCUE_CORE_SOURCES} "${FLOORCUE_SCHEMA_CPP}" "${FLOORCUE_VERSION_CPP}")
-target_include_directories(floorcue_core PUBLIC "${PROJECT_SOURCE_DIR}")
+add_library(floorcue::core ALIAS floorcue_core)
+# Includes are by path from the source root ("core/map/semantic_map.hpp"); an installed tree
+# has the same paths under include/floorcue (cmake/FloorcueInstall.cmake).
+target_include_directories(floorcue_core PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>")
 target_link_libraries(floorcue_core PUBLIC Eigen3::Eigen OpenCV::minimal nlohmann_json::nlohmann_json
                                           Threads::Threads
                                     PRIVATE yaml-cpp ZLIB::ZLIB)
-target_link_libraries(floorcue_core PRIVATE valijson)
+# Header-only and used inside core only: not a dependency of the installed library.
+target_link_libraries(floorcue_core PRIVATE $<BUILD_INTERFACE:valijson>)
 if(GDAL_FOUND)  # CAD drawing import, see above
   target_link_libraries(floorcue_core PRIVATE GDAL::GDAL)
   target_compile_definitions(floorcue_core PRIVATE FLOORCUE_HAVE_GDAL=1)
@@ -112,4 +116,10 @@ if(NOT FLOORCUE_SANITIZE AND NOT FLOORCUE_FUZZ)
   list(FILTER FLOORCUE_HOT_SOURCES INCLUDE REGEX "/core/(localization|visibility)/")
   set_source_files_properties(${FLOORCUE_HOT_SOURCES} PROPERTIES
                               COMPILE_OPTIONS "$<$<CONFIG:RelWithDebInfo,Release>:-O3>")
+endif()
+
+# Installed with its public headers and a CMake package config (cmake/FloorcueInstall.cmake).
+if(NOT FLOORCUE_FUZZ)
+  include(FloorcueInstall)
+  floorcue_install_core()
 endif()

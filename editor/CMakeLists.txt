@@ -13,3 +13,7 @@ floorcue_set_warnings(floorcue_editor_lib)
 add_executable(floorcue-editor main.cpp)
 target_link_libraries(floorcue-editor PRIVATE floorcue_editor_lib)
 floorcue_set_warnings(floorcue-editor)
+
+install(TARGETS floorcue-editor RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(FILES floorcue-editor.desktop DESTINATION "${CMAKE_INSTALL_DATADIR}/applications")
+install(FILES icons/floorcue-editor.svg DESTINATION "${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps")

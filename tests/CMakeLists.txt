@@ -44,7 +44,6 @@ endif()
 add_test(NAME cmake.git_commit COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/git-commit-test -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_commit_test.cmake)
 
-
 # Sharded evaluation on the two engines of docs/cluster/: GNU parallel and a Slurm job array.
 foreach(engine parallel slurm)
   set(name gnu_parallel)
@@ -57,3 +56,14 @@ foreach(engine parallel slurm)
   set_tests_properties(cluster.${name} PROPERTIES TIMEOUT 300)
 endforeach()
 
+# Installing and packaging (README "Install"). Not in sanitizer builds: a program linking the
+# instrumented static core needs the sanitizer runtime, and these check the layout, not memory.
+if(NOT FLOORCUE_SANITIZE)
+  add_test(NAME install.find_package
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/install-test ${FLOORCUE_BUILD_EDITOR})
+  add_test(NAME install.debian_package
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_package.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/package-test ${FLOORCUE_BUILD_EDITOR})
+  set_tests_properties(install.find_package install.debian_package PROPERTIES TIMEOUT 600)
+endif()

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# ctest install.debian_package: `cpack -G DEB` of the build, then the .deb's control data
+# (dpkg-deb --info: Depends from dpkg-shlibdeps) and files (dpkg-deb --contents), its desktop
+# file (desktop-file-validate), and `floorcue --version` run from the unpacked files (the core
+# is linked statically: no LD_LIBRARY_PATH, no RUNPATH).
+#   check_package.sh BUILD_DIR WORK_DIR EDITOR(ON|OFF)
+set -euo pipefail
+build=$1 work=$2 editor=$3
+fail() { echo "FAIL: $*" >&2; exit 1; }
+rm -rf "$work"
+mkdir -p "$work"
+cpack -G DEB --config "$build/CPackConfig.cmake" -B "$work" > "$work/cpack.log" 2>&1 || { cat "$work/cpack.log"; fail "cpack -G DEB"; }
+debs=("$work"/floorcue_*.deb)
+[ ${#debs[@]} -eq 1 ] && [ -f "${debs[0]}" ] || fail "expected one floorcue_*.deb in $work"
+deb=${debs[0]}
+
+dpkg-deb --info "$deb" > "$work/info.txt"
+grep -qx " Package: floorcue" "$work/info.txt" || fail "Package: floorcue missing"
+grep -q "^  floorcue builds, lints .* Long-Term Localization using Semantic Cues" "$work/info.txt" || fail "Description mangled"
+depends=$(sed -n 's/^ Depends: //p' "$work/info.txt")
+[ -n "$depends" ] || { cat "$work/info.txt"; fail "no Depends: (dpkg-shlibdeps)"; }
+for lib in libc6 libstdc++6 libopencv-core libyaml-cpp zlib1g; do
+  [[ $depends == *"$lib"* ]] || fail "Depends lacks $lib: $depends"
+done
+if [ "$editor" = ON ]; then [[ $depends == *libqt6widgets6* ]] || fail "Depends lacks libqt6widgets6: $depends"; fi
+
+dpkg-deb --contents "$deb" | awk '{print $6}' > "$work/contents.txt"
+expected=(./usr/bin/floorcue ./usr/lib/libfloorcue_core.a ./usr/include/floorcue/core/map/semantic_map.hpp
+          ./usr/lib/cmake/floorcue/floorcueConfig.cmake ./usr/lib/cmake/floorcue/floorcueTargets.cmake
+          ./usr/share/floorcue/schemas/semantic-map.schema.json)
+if [ "$editor" = ON ]; then
+  expected+=(./usr/bin/floorcue-editor ./usr/share/applications/floorcue-editor.desktop
+             ./usr/share/icons/hicolor/scalable/apps/floorcue-editor.svg)
+fi
+for f in "${expected[@]}"; do grep -qxF "$f" "$work/contents.txt" || fail "not in the package: $f"; done
+
+dpkg-deb -x "$deb" "$work/root"
+for bin in "$work"/root/usr/bin/*; do
+  if readelf -d "$bin" | grep -qE 'RPATH|RUNPATH'; then fail "$bin has an RPATH/RUNPATH"; fi
+done
+version=$("$work/root/usr/bin/floorcue" --version) || fail "floorcue --version from the package"
+echo "$version"
+[[ $(head -1 <<< "$version") =~ ^floorcue\ [0-9]+\.[0-9]+\.[0-9]+$ ]] || fail "unexpected --version: $version"
+if [ "$editor" = ON ]; then
+  desktop-file-validate "$work/root/usr/share/applications/floorcue-editor.desktop" || fail "desktop file"
+fi
+echo "$(basename "$deb"): $(du -h "$deb" | cut -f1); Depends: $depends"
