@@ -148,14 +148,15 @@ void parallel_for(size_t n, int threads, const std::function<void(size_t)>& job)
 
 }  // namespace
 
-std::vector<EvaluatedLog> read_evaluated_logs(const std::vector<std::filesystem::path>& paths) {
+std::vector<EvaluatedLog> read_evaluated_logs(const std::vector<std::filesystem::path>& paths,
+                                              const std::function<bool(size_t log)>& read_truth) {
   if (paths.empty()) throw Error("no log to evaluate");
   std::vector<EvaluatedLog> logs;
   std::set<std::string> names;
   for (const auto& p : paths) {
     EvaluatedLog l;
     l.path = p;
-    l.truth = read_log_truth(p);
+    if (!read_truth || read_truth(logs.size())) l.truth = read_log_truth(p);
     l.name = log_stem(p);
     for (int k = 2; names.count(l.name) > 0; ++k) l.name = log_stem(p) + "-" + std::to_string(k);
     names.insert(l.name);
@@ -214,12 +215,18 @@ EvaluationResult run_evaluation(const SemanticMap& map, const std::filesystem::p
   result.localizer = options.localizer;
   result.localizer.threads = 1;
   result.metrics = options.metrics;
-  result.logs = read_evaluated_logs(logs);
+  // A shard reads the ground truth of its own logs only (merge reads them all).
+  result.logs = read_evaluated_logs(logs, [](size_t) { return false; });
   result.results =
       plan_runs(result.logs, options.methods, options.runs, options.localizer.seed, options.runs_dir);
   result.planned_runs = result.results.size();
   if (options.run_job) {
     std::erase_if(result.results, [&](const EvaluatedRun& r) { return !options.run_job(r.job); });
+  }
+  std::vector<bool> has_runs(result.logs.size(), !options.run_job);
+  for (const EvaluatedRun& r : result.results) has_runs[r.log] = true;
+  for (size_t l = 0; l < result.logs.size(); ++l) {
+    if (has_runs[l]) result.logs[l].truth = read_log_truth(result.logs[l].path);
   }
 
   // A shard without a semantic run needs no visibility. The room classifiers are made in every

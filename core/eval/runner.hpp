@@ -79,9 +79,11 @@ struct EvaluationResult {
                                               const std::vector<std::filesystem::path>& logs,
                                               const EvaluationOptions& options);
 
-// The logs as an evaluation names them (file stems, made unique) with their ground truth.
-// floorcue::Error for a log that cannot be read or has no ground truth.
-[[nodiscard]] std::vector<EvaluatedLog> read_evaluated_logs(const std::vector<std::filesystem::path>& paths);
+// The logs as an evaluation names them (file stems, made unique) with their ground truth (of
+// the logs `read_truth` accepts; none = all). floorcue::Error for a log that cannot be read or
+// has no ground truth.
+[[nodiscard]] std::vector<EvaluatedLog> read_evaluated_logs(
+    const std::vector<std::filesystem::path>& paths, const std::function<bool(size_t log)>& read_truth = {});
 
 // Every (log, method, run) in report order, with its job index, seed (seed + run) and
 // trajectory file <runs_dir>/<log>-<method>-<run>.tum.
