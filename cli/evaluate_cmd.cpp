@@ -92,9 +92,14 @@ int run_evaluate_shard(const EvaluateOptions& o, const SemanticMap& map, const E
                        const std::vector<std::filesystem::path>& logs) {
   const Shard shard = parse_shard(o.shard);
   const ShardRun s = run_evaluation_shard(map, o.inputs[0], logs, options, shard, o.output);
-  const size_t first = s.result.results.empty() ? 0 : s.result.results.front().job + 1;
-  std::printf("shard %s: %zu of %zu runs (%zu..%zu)\n", shard.to_string().c_str(), s.result.results.size(),
-              s.result.planned_runs, first, first + s.result.results.size() - (first > 0 ? 1 : 0));
+  const std::vector<EvaluatedRun>& runs = s.result.results;
+  if (runs.empty()) {
+    std::printf("shard %s: none of the %zu runs (more shards than runs)\n", shard.to_string().c_str(),
+                s.result.planned_runs);
+  } else {
+    std::printf("shard %s: %zu of %zu runs (%zu..%zu)\n", shard.to_string().c_str(), runs.size(),
+                s.result.planned_runs, runs.front().job + 1, runs.back().job + 1);
+  }
   std::printf("partial result: %s\n", s.partial.string().c_str());
   return kExitOk;
 }

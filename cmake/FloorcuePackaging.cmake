@@ -21,5 +21,6 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # Building against floorcue::core needs the headers and libraries its config finds.
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS
     "cmake, g++, libeigen3-dev, libopencv-core-dev, libopencv-imgproc-dev, libopencv-imgcodecs-dev, \
-nlohmann-json3-dev, libyaml-cpp-dev, zlib1g-dev, libgdal-dev, libsqlite3-dev, librosbag-storage-dev")
+nlohmann-json3-dev, libyaml-cpp-dev, zlib1g-dev, libgdal-dev, libsqlite3-dev, librosbag-storage-dev, \
+libroscpp-core-dev, libconsole-bridge-dev, libboost-filesystem-dev")
 include(CPack)
