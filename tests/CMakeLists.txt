@@ -9,7 +9,8 @@ target_compile_definitions(floorcue_test_support PUBLIC
   FLOORCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FLOORCUE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   FLOORCUE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  FLOORCUE_CLI_BINARY="$<TARGET_FILE:floorcue>")
+  FLOORCUE_CLI_BINARY="$<TARGET_FILE:floorcue>"
+  FLOORCUE_TEST_PROJECT_VERSION="${PROJECT_VERSION}")
 floorcue_set_warnings(floorcue_test_support)
 
 function(floorcue_add_test_binary name dir)
@@ -42,4 +43,32 @@ add_subdirectory(fuzz)
 
 if(FLOORCUE_BUILD_EDITOR AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/editor/CMakeLists.txt")
   add_subdirectory(editor)
+endif()
+
+# `floorcue --version`'s commit, in and outside a git checkout.
+add_test(NAME cmake.git_commit COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+         -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/git-commit-test -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_commit_test.cmake)
+
+# Sharded evaluation on the two engines of docs/cluster/: GNU parallel and a Slurm job array.
+foreach(engine parallel slurm)
+  set(name gnu_parallel)
+  if(engine STREQUAL "slurm")
+    set(name slurm_array)
+  endif()
+  add_test(NAME cluster.${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/test_${engine}.sh $<TARGET_FILE:floorcue>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cluster-${engine})
+  set_tests_properties(cluster.${name} PROPERTIES TIMEOUT 300)
+endforeach()
+
+# Installing and packaging (README "Install"). Not in sanitizer builds: a program linking the
+# instrumented static core needs the sanitizer runtime, and these check the layout, not memory.
+if(NOT FLOORCUE_SANITIZE)
+  add_test(NAME install.find_package
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/install-test ${FLOORCUE_BUILD_EDITOR})
+  add_test(NAME install.debian_package
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_package.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/package-test ${FLOORCUE_BUILD_EDITOR})
+  set_tests_properties(install.find_package install.debian_package PROPERTIES TIMEOUT 600)
 endif()

@@ -40,6 +40,9 @@ struct EvaluationOptions {
   std::function<void(double fraction, double t_s)> on_replay_progress;
   std::function<void(double t_s, const ParticleSet& particles)> on_particles;
   double particles_every_s = 1.0;
+  // Which of the planned runs to run (a shard, core/eval/shard.hpp): job j is the j-th run in
+  // report order (log, method, run). None = every run.
+  std::function<bool(size_t job)> run_job;
 };
 
 struct EvaluatedLog {
@@ -50,6 +53,7 @@ struct EvaluatedLog {
 };
 
 struct EvaluatedRun {
+  size_t job = 0;  // index in the full plan of runs, in report order
   size_t log = 0;  // index into EvaluationResult::logs
   Method method = Method::kMcl;
   int run = 0;
@@ -70,6 +74,7 @@ struct EvaluationResult {
   MetricsConfig metrics;
   std::optional<Pose2> track_std;  // as in EvaluationOptions
   std::vector<EvaluatedRun> results;  // ordered by log, method, run: the same on any thread count
+  size_t planned_runs = 0;            // logs x methods x runs; results holds fewer only for a shard (run_job)
 };
 
 // Runs the evaluation. The visibility map is built (or read from the cache) once and shared
@@ -77,6 +82,18 @@ struct EvaluationResult {
 [[nodiscard]] EvaluationResult run_evaluation(const SemanticMap& map, const std::filesystem::path& map_path,
                                               const std::vector<std::filesystem::path>& logs,
                                               const EvaluationOptions& options);
+
+// The logs as an evaluation names them (file stems, made unique) with their ground truth (of
+// the logs `read_truth` accepts; none = all). floorcue::Error for a log that cannot be read or
+// has no ground truth.
+[[nodiscard]] std::vector<EvaluatedLog> read_evaluated_logs(
+    const std::vector<std::filesystem::path>& paths, const std::function<bool(size_t log)>& read_truth = {});
+
+// Every (log, method, run) in report order, with its job index, seed (seed + run) and
+// trajectory file <runs_dir>/<log>-<method>-<run>.tum.
+[[nodiscard]] std::vector<EvaluatedRun> plan_runs(const std::vector<EvaluatedLog>& logs,
+                                                  const std::vector<Method>& methods, int runs, uint64_t seed,
+                                                  const std::filesystem::path& runs_dir);
 
 // "mcl,hsmcl" -> methods; floorcue::Error for an unknown or repeated name.
 [[nodiscard]] std::vector<Method> methods_from_list(const std::string& list);
