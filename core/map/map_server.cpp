@@ -10,6 +10,7 @@
 
 #include "core/common/atomic_write.hpp"
 #include "core/common/error.hpp"
+#include "core/map/image_file.hpp"
 
 namespace floorcue {
 
@@ -151,13 +152,7 @@ OccupancyGrid load_occupancy_grid(const std::filesystem::path& image_path, const
   if (!std::filesystem::is_regular_file(image_path, ec)) {
     throw Error("floor plan image not found", {file});
   }
-  cv::Mat img;
-  try {
-    img = cv::imread(file, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    throw Error(std::string("cannot decode image: ") + e.what(), {file});
-  }
-  if (img.empty()) throw Error("cannot decode image (not a PNG, PGM or other supported format)", {file});
+  const cv::Mat img = read_image_file(image_path, cv::IMREAD_UNCHANGED);
   if (img.dims != 2 || img.rows <= 0 || img.cols <= 0) throw Error("image has no pixels", {file});
   cv::Mat scaled;
   const double max_value = img.depth() == CV_16U ? 65535.0 : img.depth() == CV_8U ? 255.0 : 1.0;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/common/text.hpp"
+#include "core/map/image_file.hpp"
 #include "core/map/map_server.hpp"
 #include "core/map/maphisto.hpp"
 #include "core/map/maphisto_reader.hpp"
@@ -280,8 +281,15 @@ cv::Mat read_room_labels(ConfigReader& r, const Json& doc, const OccupancyGrid& 
   std::error_code ec;
   if (!fs::is_regular_file(file, ec))
     r.fail("/roomSeg", "room segmentation image not found: " + file.string());
-  cv::Mat img = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
-  if (img.empty()) r.fail("/roomSeg", "cannot decode the room segmentation image " + file.string());
+  cv::Mat img;
+  try {
+    img = read_image_file(file, cv::IMREAD_UNCHANGED);
+  } catch (const Error& e) {
+    // Say why when it is not simply undecodable (an image beyond OpenCV's size limit).
+    r.fail("/roomSeg", e.message().starts_with("cannot decode")
+                           ? "cannot decode the room segmentation image " + file.string()
+                           : "the room segmentation image " + file.string() + ": " + e.message());
+  }
   if (img.depth() != CV_8U)
     r.fail("/roomSeg", "the room segmentation must be an 8-bit image: " + file.string());
   if (img.cols != grid.width_px() || img.rows != grid.height_px()) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -53,5 +54,9 @@ void write_file(const std::filesystem::path& path, const std::string& bytes);
 // `text` with the first `from` replaced by `to` (throws std::logic_error when absent, so that
 // a case whose base input changed fails loudly).
 [[nodiscard]] std::string replace_once(std::string text, const std::string& from, const std::string& to);
+
+// A PNG file whose header claims `width` x `height` grey pixels (IHDR, an empty IDAT, IEND):
+// enough for a decoder to read the size, and no pixel data behind it (cases_map.cpp).
+[[nodiscard]] std::string png_claiming(uint32_t width, uint32_t height);
 
 }  // namespace floorcue::test

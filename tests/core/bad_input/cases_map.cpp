@@ -1,4 +1,7 @@
 // The native map (NAME.floorcue.json and its floor plan image) and map_server YAML + image.
+#include <cstdint>
+#include <string>
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -11,6 +14,20 @@ namespace floorcue::test {
 namespace fs = std::filesystem;
 
 namespace {
+
+// CRC-32 of PNG chunks (ISO 3309, as zlib's crc32).
+uint32_t png_crc(const std::string& bytes) {
+  uint32_t crc = 0xffffffffu;
+  for (const char c : bytes) {
+    crc ^= static_cast<unsigned char>(c);
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+  }
+  return crc ^ 0xffffffffu;
+}
+
+std::string big_endian_32(uint32_t v) {
+  return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
+}
 
 // A free 8 x 6 px floor plan with a wall row at the top.
 void write_plan(const fs::path& path, int width = 8, int height = 6) {
@@ -110,6 +127,15 @@ std::string deep_nesting(int depth) {
 }
 
 }  // namespace
+
+std::string png_claiming(uint32_t width, uint32_t height) {
+  const auto chunk = [](const std::string& type, const std::string& data) {
+    return big_endian_32(static_cast<uint32_t>(data.size())) + type + data + big_endian_32(png_crc(type + data));
+  };
+  const std::string ihdr = big_endian_32(width) + big_endian_32(height) + std::string("\x08\x00\x00\x00\x00", 5);
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", "") + chunk("IEND", "");
+}
+
 
 void add_map_cases(std::vector<BadInputCase>& out) {
   const auto add = [&out](const BadInputReader& r, std::string what, auto make, std::string expected) {
@@ -260,6 +286,18 @@ void add_map_cases(std::vector<BadInputCase>& out) {
         return path;
       },
       "<tmp>/plan.png: cannot decode image (not a PNG, PGM or other supported format)");
+  add(
+      kMapServer, "image of 50000 x 40000 px, beyond OpenCV's pixel limit",
+      [](const fs::path& dir) {
+        write_file(dir / "plan.png", png_claiming(50000, 40000));
+        const fs::path path = dir / "plan.yaml";
+        write_file(path, kYaml);
+        return path;
+      },
+      "<tmp>/plan.png: the image is 50000 x 40000 px (2000000000 pixels), more than OpenCV decodes (at most "
+      "1073741824 pixels, 1048576 px wide and 1048576 px high; the environment variables "
+      "OPENCV_IO_MAX_IMAGE_PIXELS, _WIDTH and _HEIGHT raise the limits), so the file is refused: scale the "
+      "image down and its resolution up");
   add(kMapServer, "thresholds out of 0..1", yaml_with("occupied_thresh: 0.65", "occupied_thresh: 1.5"),
       "<tmp>/plan.yaml:6: thresholds must satisfy 0 <= free_thresh < occupied_thresh <= 1");
 }

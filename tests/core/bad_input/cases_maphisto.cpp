@@ -121,6 +121,17 @@ void add_maphisto_cases(std::vector<BadInputCase>& out) {
         return map;
       },
       "<tmp>/map/floor.config:3: /roomSeg: cannot decode the room segmentation image <tmp>/map/roomseg.png");
+  add(
+      "roomseg.png claims 50000 x 40000 px, beyond OpenCV's pixel limit",
+      [](const fs::path& dir) {
+        const fs::path map = copy_fixture(dir);
+        write_file(map / "roomseg.png", png_claiming(50000, 40000));
+        return map;
+      },
+      "<tmp>/map/floor.config:3: /roomSeg: the room segmentation image <tmp>/map/roomseg.png: the image is 50000 "
+      "x 40000 px (2000000000 pixels), more than OpenCV decodes (at most 1073741824 pixels, 1048576 px wide "
+      "and 1048576 px high; the environment variables OPENCV_IO_MAX_IMAGE_PIXELS, _WIDTH and _HEIGHT raise "
+      "the limits), so the file is refused: scale the image down and its resolution up");
   add("roomseg.png 41 x 30, floor plan 40 x 30", roomseg(41, 30, CV_8UC1),
       "<tmp>/map/floor.config:3: /roomSeg: roomseg.png is 41 x 30 px but the floor plan is 40 x 30 px");
   add("roomseg.png 16-bit", roomseg(40, 30, CV_16UC1),
