@@ -85,7 +85,9 @@ int run_new(const NewOptions& o) {
       fs::relative(fs::absolute(image), fs::absolute(o.out).parent_path()).generic_string();
   level.floor_plan.grid = load_occupancy_grid(image, params);
   map.levels.push_back(std::move(level));
-  const std::vector<size_t> rooms = resegment_rooms(map, o.config);
+  Diagnostics warnings;
+  const std::vector<size_t> rooms = resegment_rooms(map, o.config, &warnings);
+  print_segmentation_warnings(warnings, map, image.string(), std::cerr);
   save_semantic_map(map, o.out);
   const OccupancyGrid& g = map.levels[0].floor_plan.grid;
   std::cout << o.out << ": 1 level (" << g.width_px() << " x " << g.height_px() << " px at "

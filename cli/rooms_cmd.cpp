@@ -57,7 +57,9 @@ int run_rooms_segment(const RoomsSegmentOptions& o) {
   SemanticMap& map = loaded.map;
   std::vector<size_t> old_counts;
   for (const Level& level : map.levels) old_counts.push_back(level.rooms.size());
-  (void)resegment_rooms(map, o.config);
+  Diagnostics warnings;
+  (void)resegment_rooms(map, o.config, &warnings);
+  print_segmentation_warnings(warnings, map, o.map, std::cerr);
   print_summary(map, old_counts, std::cout);
   if (o.in_place) {
     save_semantic_map(map, map.path);

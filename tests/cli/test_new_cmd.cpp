@@ -1,6 +1,8 @@
 #include <filesystem>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/map/native_format.hpp"
 #include "tests/support/test_support.hpp"
@@ -55,19 +57,42 @@ TEST(NewCommand, FromImageUsesResolutionAndOrigin) {
   EXPECT_DOUBLE_EQ(fp.params.resolution_m_per_px, 0.125);
   EXPECT_DOUBLE_EQ(fp.params.origin_x_m, -3.5);
   EXPECT_DOUBLE_EQ(fp.params.origin_y_m, 4.0);
-  // At 0.125 m/px the 18 px doors are 2.25 m wide, wider than the default door width (1.7 m).
-  EXPECT_EQ(map.levels[0].rooms.size(), 1u);
-  const Rect box = bounding_box(map.levels[0].rooms[0].region);
-  EXPECT_GE(box.x_min_m, -3.5);
-  EXPECT_LE(box.x_max_m, -3.5 + 240 * 0.125);
+  // At 0.125 m/px the 18 px doors are 2.25 m wide, wider than the default door width (1.7 m),
+  // but the rooms are more than the widening (1.7 m) wider than them: still six rooms.
+  ASSERT_EQ(map.levels[0].rooms.size(), 6u);
+  for (const Room& room : map.levels[0].rooms) {
+    const Rect box = bounding_box(room.region);
+    EXPECT_GE(box.x_min_m, -3.5);
+    EXPECT_LE(box.x_max_m, -3.5 + 240 * 0.125);
+  }
+}
+
+// A plan drawn on grey 205, map_saver's unknown: three 4 x 4 m white rooms behind 0.9 m doors,
+// black walls, and 66 % of the image grey around them.
+TEST(NewCommand, SaysHowMuchOfAGreyPlanIsUnknownAndSegmentsItsFreeSpace) {
+  test::TempDir tmp;
+  cv::Mat img(200, 300, CV_8UC1, cv::Scalar(205));
+  cv::rectangle(img, {20, 40}, {266, 122}, cv::Scalar(0), cv::FILLED);
+  for (int k = 0; k < 3; ++k) cv::rectangle(img, {21 + 82 * k, 41}, {100 + 82 * k, 120}, cv::Scalar(255), cv::FILLED);
+  for (int k = 1; k < 3; ++k) cv::rectangle(img, {19 + 82 * k, 60}, {20 + 82 * k, 77}, cv::Scalar(255), cv::FILLED);
+  ASSERT_TRUE(cv::imwrite((tmp / "grey.png").string(), img));
+  const auto r = test::run_floorcue("new " + shell_quote(tmp / "grey.png") + " --resolution 0.05 -o " +
+                                    shell_quote(tmp / "grey.floorcue.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(load_semantic_map(tmp / "grey.floorcue.json").levels[0].rooms.size(), 3u);
+  EXPECT_NE(r.err.find("warning: " + (tmp / "grey.png").string() + ": 66 % of the floor plan is unknown"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("only the free space (32 %, 48 m2) was segmented, into 3 rooms"), std::string::npos) << r.err;
 }
 
 TEST(NewCommand, DoorWidthOptionReachesTheSegmentation) {
   test::TempDir tmp;
   const auto r = test::run_floorcue("new " + shell_quote(small_office() / "small-office.yaml") +
-                                    " --door-width 0.5 -o " + shell_quote(tmp / "a.floorcue.json"));
+                                    " --door-width 0.5 --widening 0 -o " + shell_quote(tmp / "a.floorcue.json"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(load_semantic_map(tmp / "a.floorcue.json").levels[0].rooms.size(), 1u);  // doors stay open
+  EXPECT_NE(r.err.find("became one room"), std::string::npos) << r.err;              // and it says so
 }
 
 TEST(NewCommand, BareImageWithoutResolutionIsAnError) {

@@ -12,12 +12,12 @@ namespace fs = std::filesystem;
 
 using test::shell_quote;
 
-// A map of tests/data/rooms/small-office made with doors left open (--door-width 0.5), so it
-// starts with one room; with the default door width it has six.
+// A map of tests/data/rooms/small-office made with doors left open (--door-width 0.5, and no
+// widening rule), so it starts with one room; with the defaults it has six.
 fs::path make_one_room_map(const test::TempDir& tmp) {
   const fs::path map = tmp / "office.floorcue.json";
   const fs::path yaml = test::test_data_dir() / "rooms" / "small-office" / "small-office.yaml";
-  const auto r = test::run_floorcue("new " + shell_quote(yaml) + " --door-width 0.5 -o " + shell_quote(map));
+  const auto r = test::run_floorcue("new " + shell_quote(yaml) + " --door-width 0.5 --widening 0 -o " + shell_quote(map));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return map;
 }

@@ -134,9 +134,71 @@ TEST(SegmentRooms, PillarStandingFreeDoesNotSplitTheRoom) {
   EXPECT_EQ(segment_rooms(g).rooms.size(), 2u);
 }
 
+// Two 4 x 5 m rooms behind a wall drawn as two strokes, as office plans draw walls with door
+// gaps: one from the outer wall, one free-standing and 2 m long, with gaps of 0.9 m and 0.6 m.
+// The free-standing stroke covers only 80 cells, but it is longer than a door width, which is
+// what tells a wall from a pillar.
+TEST(SegmentRooms, WallDrawnAsSeparateStrokesSeparatesRooms) {
+  OccupancyGrid g(164, 102, kRes, {0.0, 0.0}, 100);
+  carve(g, 1, 1, 162, 100);
+  const auto stroke = [&](int row0, int row1) {
+    for (int r = row0; r <= row1; ++r) {
+      for (int c = 81; c <= 82; ++c) g.set_value(c, r, 100);
+    }
+  };
+  stroke(1, 30);   // joined to the outer wall; gap rows 31-48
+  stroke(49, 88);  // free-standing; gap rows 89-100
+  const RoomSegmentation seg = segment_rooms(g);
+  ASSERT_EQ(seg.rooms.size(), 2u);
+  EXPECT_EQ(uniform_label(seg.labels, 1, 1, 70, 100), 1);
+  EXPECT_EQ(uniform_label(seg.labels, 93, 1, 162, 100), 2);
+  EXPECT_TRUE(seg.warnings.empty());
+}
+
+// Two 8 x 8 m halls joined by a 3 m opening, wider than the door width: both halls are more
+// than a door width wider than the opening, so they are two rooms. 4 x 8 m halls behind the
+// same opening are not (4 - 3 < 1.7 m): they stay one room.
+TEST(SegmentRooms, WideOpeningBetweenMuchWiderHallsSeparatesThem) {
+  const auto halls = [](int width_px) {
+    OccupancyGrid g(2 * width_px + 5, 162, kRes, {0.0, 0.0}, 100);
+    carve(g, 1, 1, width_px, 160);
+    carve(g, width_px + 4, 1, 2 * width_px + 3, 160);
+    carve(g, width_px + 1, 50, width_px + 3, 109);  // 60 cells = 3 m
+    return g;
+  };
+  const RoomSegmentation seg = segment_rooms(halls(160));
+  ASSERT_EQ(seg.rooms.size(), 2u);
+  EXPECT_EQ(uniform_label(seg.labels, 1, 1, 160, 160), 1);
+  EXPECT_EQ(uniform_label(seg.labels, 164, 1, 323, 160), 2);
+  EXPECT_EQ(segment_rooms(halls(80)).rooms.size(), 1u);
+}
+
+// Where two 2.5 m corridors cross, the crossing is wider than the corridors (its inscribed
+// circle has a diameter of 2.5 m x sqrt(2)), but by far less than a door width: one room.
+TEST(SegmentRooms, CorridorCrossingIsNoRoomOfItsOwn) {
+  OccupancyGrid g(302, 302, kRes, {0.0, 0.0}, 100);
+  carve(g, 1, 126, 300, 175);
+  carve(g, 126, 1, 175, 300);
+  const RoomSegmentation seg = segment_rooms(g);
+  EXPECT_EQ(seg.rooms.size(), 1u);
+}
+
+TEST(SegmentRooms, SingleRoomResultIsSaid) {
+  const RoomSegmentation seg = segment_rooms(two_rooms(22), {.door_width_m = 1.0});
+  ASSERT_EQ(seg.rooms.size(), 1u);
+  ASSERT_EQ(seg.warnings.size(), 1u);
+  EXPECT_EQ(seg.warnings[0].rule, "SEGMENT");
+  EXPECT_NE(seg.warnings[0].message.find("one room"), std::string::npos) << seg.warnings[0].message;
+  EXPECT_NE(seg.warnings[0].message.find("--door-width"), std::string::npos) << seg.warnings[0].message;
+  EXPECT_TRUE(segment_rooms(two_rooms(18), {.door_width_m = 1.0}).warnings.empty());
+}
+
 TEST(SegmentRooms, EmptyGridGivesNoRooms) {
   EXPECT_TRUE(segment_rooms(OccupancyGrid()).rooms.empty());
-  EXPECT_TRUE(segment_rooms(OccupancyGrid(10, 10, kRes, {0.0, 0.0}, 100)).rooms.empty());
+  const RoomSegmentation walls_only = segment_rooms(OccupancyGrid(10, 10, kRes, {0.0, 0.0}, 100));
+  EXPECT_TRUE(walls_only.rooms.empty());
+  ASSERT_EQ(walls_only.warnings.size(), 1u);
+  EXPECT_NE(walls_only.warnings[0].message.find("no free cells"), std::string::npos);
 }
 
 TEST(SegmentRooms, RejectsBadConfig) {
