@@ -9,3 +9,16 @@ foreach(src ${FLOORCUE_BENCHMARKS})
                                              FLOORCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   floorcue_set_warnings(${name})
 endforeach()
+
+# The room segmentation figures that docs/room-segmentation.md reports, run as tests with the
+# command lines the README gives: they fail when a mean IoU drops below the documented floor,
+# and are skipped (exit 77) when ../shared/data is absent.
+if(FLOORCUE_BUILD_TESTS)
+  set(FLOORCUE_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
+  add_test(NAME benchmark.room_segmentation_iou.ipa_rooms
+           COMMAND room_segmentation_iou "${FLOORCUE_SHARED_DATA}/ipa-rooms" --require-mean 0.95 --skip-absent)
+  add_test(NAME benchmark.room_segmentation_iou.jmap
+           COMMAND room_segmentation_iou "${FLOORCUE_SHARED_DATA}/hsmcl-jmap" --require-mean 0.985 --skip-absent)
+  set_tests_properties(benchmark.room_segmentation_iou.ipa_rooms benchmark.room_segmentation_iou.jmap
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
