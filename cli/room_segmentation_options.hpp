@@ -37,7 +37,8 @@ inline void print_segmentation_warnings(const Diagnostics& warnings, const Seman
                                         const std::string& source, std::ostream& out) {
   for (const Diagnostic& d : warnings) {
     out << to_string(d.severity) << ": " << source << ": ";
-    if (d.level && map.levels.size() > 1) out << "level " << map.levels[static_cast<size_t>(*d.level)].id << ": ";
+    if (d.level && map.levels.size() > 1)
+      out << "level " << map.levels[static_cast<size_t>(*d.level)].id << ": ";
     out << d.message << "\n";
   }
 }

@@ -64,7 +64,8 @@ std::optional<cv::Size> pnm_size(const Bytes& b) {
       }
     }
     if (i >= b.size() || std::isdigit(b[i]) == 0) return std::nullopt;
-    for (; i < b.size() && std::isdigit(b[i]) != 0 && number < (uint64_t{1} << 40); ++i) number = number * 10 + (b[i] - '0');
+    for (; i < b.size() && std::isdigit(b[i]) != 0 && number < (uint64_t{1} << 40); ++i)
+      number = number * 10 + (b[i] - '0');
   }
   return size_of(numbers[0], numbers[1]);
 }

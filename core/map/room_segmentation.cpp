@@ -154,7 +154,8 @@ cv::Mat seed_labels(const cv::Mat& passable, const cv::Mat& clearance, const Sep
   cv::Mat seeds(clearance.size(), CV_32S, cv::Scalar(0));
   int next = 0;
   for (int i = 0; i < n; ++i) {
-    if (parent[static_cast<size_t>(i)] == i) seed[static_cast<size_t>(peak_cell[static_cast<size_t>(i)])] = true;
+    if (parent[static_cast<size_t>(i)] == i)
+      seed[static_cast<size_t>(peak_cell[static_cast<size_t>(i)])] = true;
   }
   for (int i = 0; i < n; ++i) {
     if (seed[static_cast<size_t>(i)]) seeds.at<int>(i) = ++next;
@@ -238,28 +239,31 @@ Diagnostics segmentation_warnings(const OccupancyGrid& grid, const cv::Mat& free
                                   const RoomSegmentationConfig& config) {
   const double cells = static_cast<double>(grid.width_px()) * grid.height_px();
   const double cell_m2 = grid.resolution_m_per_px() * grid.resolution_m_per_px();
-  const double free_cells = cv::countNonZero(free);
+  const double free_count = cv::countNonZero(free);
   double unknown = 0.0;
   for (int row = 0; row < grid.height_px(); ++row) {
-    for (int col = 0; col < grid.width_px(); ++col) unknown += grid.state(col, row) == CellState::kUnknown ? 1 : 0;
+    for (int col = 0; col < grid.width_px(); ++col)
+      unknown += grid.state(col, row) == CellState::kUnknown ? 1 : 0;
   }
   Diagnostics out;
   const auto warn = [&](std::string message) {
     out.push_back(Diagnostic{"SEGMENT", Severity::kWarning, std::move(message), {}, {}, {}, {}, {}, {}});
   };
   if (unknown >= kMostlyUnknownFraction * cells) {
-    warn(percent(unknown, cells) + " of the floor plan is unknown (grey: neither free nor occupied under "
+    warn(percent(unknown, cells) +
+         " of the floor plan is unknown (grey: neither free nor occupied under "
          "the map_server thresholds); unknown cells count as walls and outside, so only the free space (" +
-         percent(free_cells, cells) + ", " + square_metres(free_cells * cell_m2) + ") was segmented, into " +
+         percent(free_count, cells) + ", " + square_metres(free_count * cell_m2) + ") was segmented, into " +
          std::to_string(seg.rooms.size()) + " rooms");
   }
-  if (free_cells == 0.0) {
+  if (free_count == 0.0) {
     warn("the floor plan has no free cells (" + percent(unknown, cells) + " unknown, " +
          percent(cells - unknown, cells) + " occupied), so there is nothing to segment: no rooms");
   } else if (seg.rooms.empty()) {
-    warn("no free area of the floor plan covers the minimum room area (" + number(config.min_room_area_m2) + " m2): no rooms");
+    warn("no free area of the floor plan covers the minimum room area (" + number(config.min_room_area_m2) +
+         " m2): no rooms");
   } else if (seg.rooms.size() == 1) {
-    warn("the whole free space (" + square_metres(free_cells * cell_m2) +
+    warn("the whole free space (" + square_metres(free_count * cell_m2) +
          ") became one room: no opening separates parts of it. If the plan has several rooms, check that "
          "its walls are dark enough to be occupied and its doors narrower than the door width (" +
          number(config.door_width_m) + " m, --door-width)");

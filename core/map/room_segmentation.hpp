@@ -29,9 +29,10 @@ namespace floorcue {
 struct RoomSegmentationConfig {
   // Openings (doors, passages) up to this width separate rooms, metres (wider ones: see
   // widening_m). Areas narrower than this everywhere (e.g. a corridor) only keep a room of
-  // their own when they touch no other room, unless widening_m separates them. Default 1.7 m: on the hand-segmented JMap (door openings up to 1.55 m, corridors
-  // about 2.5 m) every width from 1.55 to 2.2 m gives the same 19 rooms; 1.7 m sits inside
-  // that range with a margin to real doors drawn wider (docs/room-segmentation.md).
+  // their own when they touch no other room, unless widening_m separates them. Default 1.7 m: on the
+  // hand-segmented JMap (door openings up to 1.55 m, corridors about 2.5 m) every width from 1.55 to 2.2 m
+  // gives the same 19 rooms; 1.7 m sits inside that range with a margin to real doors drawn wider
+  // (docs/room-segmentation.md).
   double door_width_m = 1.7;
   // Regions with fewer free cells than this area are merged into a neighbour, square metres.
   double min_room_area_m2 = 1.0;

@@ -1,6 +1,7 @@
 // Agreement of the automatic room segmentation with a hand-made one (docs/room-segmentation.md).
 //
-//   room_segmentation_iou DIR|MAP.floorcue.json [--door-width M] [--widening M] [--min-area M2] [--simplify M]
+//   room_segmentation_iou DIR|MAP.floorcue.json [--door-width M] [--widening M] [--min-area M2] [--simplify
+//   M]
 //                         [--sweep] [--labels-png OUT.png] [--resolution M] [--min-gt-area M2]
 //                         [--rooms] [--require-mean IOU] [--skip-absent]
 //
@@ -117,8 +118,8 @@ void print_table(const std::vector<RegionMatch>& cells, const std::vector<Region
   std::printf("| hand room (index) | free cells | best automatic room | IoU (cells) | IoU (polygons) |\n");
   std::printf("| ---: | ---: | ---: | ---: | ---: |\n");
   for (size_t i = 0; i < cells.size(); ++i) {
-    std::printf("| %d | %d | %d | %.3f | %.3f |\n", cells[i].reference_label - first_label, cells[i].reference_cells,
-                cells[i].best_label, cells[i].iou, polys[i].iou);
+    std::printf("| %d | %d | %d | %.3f | %.3f |\n", cells[i].reference_label - first_label,
+                cells[i].reference_cells, cells[i].best_label, cells[i].iou, polys[i].iou);
   }
 }
 
@@ -233,10 +234,11 @@ int run_plans(const Args& a) {
     if (entry.path().filename().string().ends_with(kGroundTruthSuffix)) truths.push_back(entry.path());
   }
   std::sort(truths.begin(), truths.end());
-  std::printf("door_width_m %.2f, widening_m %.2f, min_room_area_m2 %.2f, simplify_tolerance_m %.3f; %.3f "
-              "m/px, ground-truth rooms of at least %.1f m2\n\n",
-              a.config.door_width_m, a.config.widening_m, a.config.min_room_area_m2, a.config.simplify_tolerance_m,
-              a.resolution_m_per_px, a.min_gt_area_m2);
+  std::printf(
+      "door_width_m %.2f, widening_m %.2f, min_room_area_m2 %.2f, simplify_tolerance_m %.3f; %.3f "
+      "m/px, ground-truth rooms of at least %.1f m2\n\n",
+      a.config.door_width_m, a.config.widening_m, a.config.min_room_area_m2, a.config.simplify_tolerance_m,
+      a.resolution_m_per_px, a.min_gt_area_m2);
   std::vector<std::string> lines;
   bool below = false;
   for (const fs::path& truth : truths) {
@@ -256,7 +258,8 @@ int run_plans(const Args& a) {
       RoomSegmentationConfig c = a.config;
       c.widening_m = widening;
       const RoomSegmentation seg = segment_rooms(grid, c);
-      const Summary s = summarize(scored_rooms(best_match_iou(reference, seg.labels, free), a.min_gt_area_m2, res));
+      const Summary s =
+          summarize(scored_rooms(best_match_iou(reference, seg.labels, free), a.min_gt_area_m2, res));
       std::printf("%s widening_m %.2f: %zu rooms, mean IoU %.3f, min %.3f\n", name.c_str(), widening,
                   seg.rooms.size(), s.mean, s.min);
     }
@@ -271,10 +274,11 @@ int run_plans(const Args& a) {
     const Summary sp = summarize(polys);
     below = below || sc.mean < a.require_mean || sp.mean < a.require_mean;
     char line[512];
-    std::snprintf(line, sizeof line, "| %s | %d x %d | %.0f %% | %zu | %zu | %.3f | %.3f | %.3f | %.3f | %.2f | %.2f |",
+    std::snprintf(line, sizeof line,
+                  "| %s | %d x %d | %.0f %% | %zu | %zu | %.3f | %.3f | %.3f | %.3f | %.2f | %.2f |",
                   name.c_str(), grid.width_px(), grid.height_px(),
-                  100.0 * unknown / (static_cast<double>(grid.width_px()) * grid.height_px()), t.seg.rooms.size(),
-                  cells.size(), sc.mean, sc.min, sp.mean, sp.min, t.wall_s, t.cpu_s);
+                  100.0 * unknown / (static_cast<double>(grid.width_px()) * grid.height_px()),
+                  t.seg.rooms.size(), cells.size(), sc.mean, sc.min, sp.mean, sp.min, t.wall_s, t.cpu_s);
     lines.emplace_back(line);
     if (a.rooms) {
       std::printf("%s:\n", name.c_str());
@@ -284,8 +288,9 @@ int run_plans(const Args& a) {
     }
     if (!a.labels_png.empty()) write_labels_png(t.seg.labels, grid, a.labels_png + "-" + name + ".png");
   }
-  std::printf("| plan | size (px) | unknown | automatic rooms | ground-truth rooms | mean IoU (cells) | min | "
-              "mean IoU (polygons) | min | time (s) | CPU (s) |\n");
+  std::printf(
+      "| plan | size (px) | unknown | automatic rooms | ground-truth rooms | mean IoU (cells) | min | "
+      "mean IoU (polygons) | min | time (s) | CPU (s) |\n");
   std::printf("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
   for (const std::string& line : lines) std::printf("%s\n", line.c_str());
   if (below) std::printf("\nmean IoU below %.3f on at least one plan\n", a.require_mean);
@@ -321,16 +326,16 @@ int run(const Args& a) {
   std::printf(
       "door_width_m %.2f, widening_m %.2f, min_room_area_m2 %.2f, simplify_tolerance_m %.3f: %zu automatic "
       "rooms (%zu polygon vertices), %zu hand-made\n\n",
-      a.config.door_width_m, a.config.widening_m, a.config.min_room_area_m2, a.config.simplify_tolerance_m, seg.rooms.size(),
-      vertices, cells.size());
+      a.config.door_width_m, a.config.widening_m, a.config.min_room_area_m2, a.config.simplify_tolerance_m,
+      seg.rooms.size(), vertices, cells.size());
   print_warnings(seg);
   print_table(cells, polys);
   const Summary sc = summarize(cells);
   const Summary sp = summarize(polys);
   std::printf("\nIoU cells: mean %.3f, min %.3f; polygons: mean %.3f, min %.3f\n", sc.mean, sc.min, sp.mean,
               sp.min);
-  std::printf("segmentation of %d x %d px: %.2f s (CPU %.2f s)\n", grid.width_px(), grid.height_px(), t.wall_s,
-              t.cpu_s);
+  std::printf("segmentation of %d x %d px: %.2f s (CPU %.2f s)\n", grid.width_px(), grid.height_px(),
+              t.wall_s, t.cpu_s);
   if (!a.labels_png.empty()) write_labels_png(seg.labels, grid, a.labels_png);
   const bool below = sc.mean < a.require_mean || sp.mean < a.require_mean;
   if (below) std::printf("mean IoU below %.3f\n", a.require_mean);

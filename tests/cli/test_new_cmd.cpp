@@ -73,8 +73,10 @@ TEST(NewCommand, SaysHowMuchOfAGreyPlanIsUnknownAndSegmentsItsFreeSpace) {
   test::TempDir tmp;
   cv::Mat img(200, 300, CV_8UC1, cv::Scalar(205));
   cv::rectangle(img, {20, 40}, {266, 122}, cv::Scalar(0), cv::FILLED);
-  for (int k = 0; k < 3; ++k) cv::rectangle(img, {21 + 82 * k, 41}, {100 + 82 * k, 120}, cv::Scalar(255), cv::FILLED);
-  for (int k = 1; k < 3; ++k) cv::rectangle(img, {19 + 82 * k, 60}, {20 + 82 * k, 77}, cv::Scalar(255), cv::FILLED);
+  for (int k = 0; k < 3; ++k)
+    cv::rectangle(img, {21 + 82 * k, 41}, {100 + 82 * k, 120}, cv::Scalar(255), cv::FILLED);
+  for (int k = 1; k < 3; ++k)
+    cv::rectangle(img, {19 + 82 * k, 60}, {20 + 82 * k, 77}, cv::Scalar(255), cv::FILLED);
   ASSERT_TRUE(cv::imwrite((tmp / "grey.png").string(), img));
   const auto r = test::run_floorcue("new " + shell_quote(tmp / "grey.png") + " --resolution 0.05 -o " +
                                     shell_quote(tmp / "grey.floorcue.json"));
@@ -83,13 +85,15 @@ TEST(NewCommand, SaysHowMuchOfAGreyPlanIsUnknownAndSegmentsItsFreeSpace) {
   EXPECT_NE(r.err.find("warning: " + (tmp / "grey.png").string() + ": 66 % of the floor plan is unknown"),
             std::string::npos)
       << r.err;
-  EXPECT_NE(r.err.find("only the free space (32 %, 48 m2) was segmented, into 3 rooms"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("only the free space (32 %, 48 m2) was segmented, into 3 rooms"), std::string::npos)
+      << r.err;
 }
 
 TEST(NewCommand, DoorWidthOptionReachesTheSegmentation) {
   test::TempDir tmp;
-  const auto r = test::run_floorcue("new " + shell_quote(small_office() / "small-office.yaml") +
-                                    " --door-width 0.5 --widening 0 -o " + shell_quote(tmp / "a.floorcue.json"));
+  const auto r =
+      test::run_floorcue("new " + shell_quote(small_office() / "small-office.yaml") +
+                         " --door-width 0.5 --widening 0 -o " + shell_quote(tmp / "a.floorcue.json"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(load_semantic_map(tmp / "a.floorcue.json").levels[0].rooms.size(), 1u);  // doors stay open
   EXPECT_NE(r.err.find("became one room"), std::string::npos) << r.err;              // and it says so

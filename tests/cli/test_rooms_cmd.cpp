@@ -17,7 +17,8 @@ using test::shell_quote;
 fs::path make_one_room_map(const test::TempDir& tmp) {
   const fs::path map = tmp / "office.floorcue.json";
   const fs::path yaml = test::test_data_dir() / "rooms" / "small-office" / "small-office.yaml";
-  const auto r = test::run_floorcue("new " + shell_quote(yaml) + " --door-width 0.5 --widening 0 -o " + shell_quote(map));
+  const auto r = test::run_floorcue("new " + shell_quote(yaml) + " --door-width 0.5 --widening 0 -o " +
+                                    shell_quote(map));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return map;
 }

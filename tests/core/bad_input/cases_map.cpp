@@ -26,7 +26,8 @@ uint32_t png_crc(const std::string& bytes) {
 }
 
 std::string big_endian_32(uint32_t v) {
-  return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
+  return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
+          static_cast<char>(v)};
 }
 
 // A free 8 x 6 px floor plan with a wall row at the top.
@@ -130,12 +131,13 @@ std::string deep_nesting(int depth) {
 
 std::string png_claiming(uint32_t width, uint32_t height) {
   const auto chunk = [](const std::string& type, const std::string& data) {
-    return big_endian_32(static_cast<uint32_t>(data.size())) + type + data + big_endian_32(png_crc(type + data));
+    return big_endian_32(static_cast<uint32_t>(data.size())) + type + data +
+           big_endian_32(png_crc(type + data));
   };
-  const std::string ihdr = big_endian_32(width) + big_endian_32(height) + std::string("\x08\x00\x00\x00\x00", 5);
+  const std::string ihdr =
+      big_endian_32(width) + big_endian_32(height) + std::string("\x08\x00\x00\x00\x00", 5);
   return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", "") + chunk("IEND", "");
 }
-
 
 void add_map_cases(std::vector<BadInputCase>& out) {
   const auto add = [&out](const BadInputReader& r, std::string what, auto make, std::string expected) {

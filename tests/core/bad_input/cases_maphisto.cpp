@@ -128,7 +128,8 @@ void add_maphisto_cases(std::vector<BadInputCase>& out) {
         write_file(map / "roomseg.png", png_claiming(50000, 40000));
         return map;
       },
-      "<tmp>/map/floor.config:3: /roomSeg: the room segmentation image <tmp>/map/roomseg.png: the image is 50000 "
+      "<tmp>/map/floor.config:3: /roomSeg: the room segmentation image <tmp>/map/roomseg.png: the image is "
+      "50000 "
       "x 40000 px (2000000000 pixels), more than OpenCV decodes (at most 1073741824 pixels, 1048576 px wide "
       "and 1048576 px high; the environment variables OPENCV_IO_MAX_IMAGE_PIXELS, _WIDTH and _HEIGHT raise "
       "the limits), so the file is refused: scale the image down and its resolution up");
