@@ -94,10 +94,10 @@ Row run_one(const SemanticMap& map, const fs::path& log, LocalizerConfig config,
   return row;
 }
 
-std::string opt(const std::optional<double>& v, const char* fmt) {
+std::string opt(const std::optional<double>& v, int decimals) {
   if (!v) return "-";
   char buf[32];
-  std::snprintf(buf, sizeof buf, fmt, *v);
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, *v);
   return buf;
 }
 
@@ -131,9 +131,9 @@ int main(int argc, char** argv) {
           const Row r = run_one(map, dir / "log.jsonl.gz", c, truth, tmp / (run + ".tum"));
           std::printf("| %s | %s | %llu | %s | %s | %.1f | %s | %zu/%.0f/%zu | %.1f |\n", run.c_str(),
                       global ? "global" : "tracking", static_cast<unsigned long long>(c.seed),
-                      r.metrics.success ? "yes" : "no", opt(r.metrics.ate_m, "%.3f").c_str(),
+                      r.metrics.success ? "yes" : "no", opt(r.metrics.ate_m, 3).c_str(),
                       100 * (r.metrics.convergence_s ? r.metrics.diverged_fraction : 1.0),
-                      opt(r.metrics.convergence_s, "%.1f").c_str(), r.stats.particles_min, r.stats.particles_mean(),
+                      opt(r.metrics.convergence_s, 1).c_str(), r.stats.particles_min, r.stats.particles_mean(),
                       r.stats.particles_max, r.wall_s);
           std::fflush(stdout);
         }

@@ -77,7 +77,10 @@ TEST(LidarObstacleBeamEnd, AScanNextToACabinetFitsTheTruePoseBetterWithTheFlag) 
   const BeamEnds ends = simulated_scan(world, truth);
   ASSERT_GT(ends.size(), 300U);
 
-  const BeamEndConfig config;
+  // The paper's sigma and r_max (0.3 m, 0.75 m), which the figures below are worked out for.
+  BeamEndConfig config;
+  config.sigma_obs_m = 0.3;
+  config.r_max_m = 0.75;
   const auto models = [&](double margin_m) {
     map.find_class("storage")->lidar_obstacle = true;
     BeamEndModel with(lidar_obstacle_grid(map, level, margin_m), config);
