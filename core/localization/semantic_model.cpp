@@ -21,7 +21,7 @@ SemanticModel::SemanticModel(const BearingMasks& masks, const OccupancyGrid& gri
   const auto log_p = [e](double d) { return e == 0.0 ? -d : std::log((1.0 - e) * std::exp(-d) + e); };
   for (int i = 0; i < kLogTableSize; ++i) {
     const double c = -1.0 + 2.0 * i / (kLogTableSize - 1);
-    log_p_.push_back(log_p(1.0 - c));
+    neg_log_p_.push_back(static_cast<float>(-log_p(1.0 - c)));
   }
   log_p_not_visible_ = log_p(config_.not_visible_distance);
   if (masks.width_px() != width_ || masks.height_px() != height_) {
@@ -29,13 +29,6 @@ SemanticModel::SemanticModel(const BearingMasks& masks, const OccupancyGrid& gri
                 std::to_string(masks.height_px()) + " cells) does not match the floor plan (" +
                 std::to_string(width_) + " x " + std::to_string(height_) + ")");
   }
-}
-
-double SemanticModel::log_likelihood_of_cosine(float cosine) const {
-  const double f = (static_cast<double>(std::clamp(cosine, -1.0F, 1.0F)) + 1.0) * 0.5 * (kLogTableSize - 1);
-  const int k = std::min(static_cast<int>(f), kLogTableSize - 2);
-  const double u = f - k;
-  return log_p_[static_cast<size_t>(k)] + u * (log_p_[static_cast<size_t>(k) + 1] - log_p_[static_cast<size_t>(k)]);
 }
 
 double SemanticModel::distance(const Pose2& pose, const SemanticCue& cue) const {
@@ -58,6 +51,16 @@ double SemanticModel::likelihood(const Pose2& pose, const std::vector<SemanticCu
 
 void SemanticModel::reweight(ParticleSet& particles, size_t begin, size_t end,
                              const std::vector<SemanticCue>& cues) const {
+  if (config_.outlier_probability > 0.0) {
+    reweight_impl<true>(particles, begin, end, cues);
+  } else {
+    reweight_impl<false>(particles, begin, end, cues);
+  }
+}
+
+template <bool kOutliers>
+void SemanticModel::reweight_impl(ParticleSet& particles, size_t begin, size_t end,
+                                  const std::vector<SemanticCue>& cues) const {
   const size_t k_cues = cues.size();
   if (k_cues == 0) return;
   const double penalty = -log_p_not_visible_;
@@ -91,7 +94,14 @@ void SemanticModel::reweight(ParticleSet& particles, size_t begin, size_t end,
         const uint64_t mask = cell[cues[k].class_index];
         // World bearing theta + b^ as a fraction of a turn (both angles are in (-pi, pi]).
         const float cosine = masks_.best_cosine_at(mask, turn_of(yaw + cues[k].bearing_rad));
-        sum_d += mask == 0 ? penalty : -log_likelihood_of_cosine(cosine);  // Eq. (4), (5)
+        if constexpr (kOutliers) {
+          // Nearest table entry of the cosine (in [-1, 1]; the clamp guards the rounding).
+          const int entry = std::clamp(static_cast<int>((cosine + 1.0F) * (0.5F * (kLogTableSize - 1)) + 0.5F), 0,
+                                   kLogTableSize - 1);
+          sum_d += mask == 0 ? penalty : static_cast<double>(neg_log_p_[static_cast<size_t>(entry)]);
+        } else {
+          sum_d += mask == 0 ? penalty : 1.0 - static_cast<double>(cosine);  // Eq. (4)
+        }
       }
     }
     particles.weight[i] *= std::exp(-sum_d * inv_k);  // Eq. (5) and (6)

@@ -44,14 +44,16 @@ class SemanticModel {
   void reweight(ParticleSet& particles, size_t begin, size_t end, const std::vector<SemanticCue>& cues) const;
 
  private:
-  // log p_k as a function of the best cosine c in [-1, 1] (d = 1 - c), sampled at
-  // kLogTableSize points and interpolated linearly: exact when outlier_probability is 0.
-  static constexpr int kLogTableSize = 257;
-  [[nodiscard]] double log_likelihood_of_cosine(float cosine) const;
+  // -log p_k as a function of the best cosine c in [-1, 1] (d = 1 - c) with outliers, at
+  // kLogTableSize evenly spaced cosines, looked up at the nearest (an error below 0.001 in
+  // -log p); without outliers the hot loop uses d = 1 - c itself.
+  static constexpr int kLogTableSize = 1025;
+  template <bool kOutliers>
+  void reweight_impl(ParticleSet& particles, size_t begin, size_t end, const std::vector<SemanticCue>& cues) const;
 
   const BearingMasks& masks_;
   SemanticConfig config_;
-  std::vector<double> log_p_;  // kLogTableSize entries
+  std::vector<float> neg_log_p_;  // kLogTableSize entries
   double log_p_not_visible_ = 0.0;
   int width_ = 0;
   int height_ = 0;

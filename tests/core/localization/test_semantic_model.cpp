@@ -63,7 +63,7 @@ TEST(SemanticModel, AnOutlierFloorBoundsWhatOneWrongCueCosts) {
   EXPECT_NEAR(m.likelihood(at, {{0, kPi / 2}}), 1.0, 1e-6);
   EXPECT_NEAR(m.likelihood(at, {{2, 0.0}}), (1 - e) * std::exp(-10.0) + e, 1e-9);
   const double p_off = (1 - e) * std::exp(-(1 - std::cos(0.2))) + e;
-  EXPECT_NEAR(m.likelihood(at, {{0, kPi / 2 + 0.2}}), p_off, 2e-4);  // the table's interpolation
+  EXPECT_NEAR(m.likelihood(at, {{0, kPi / 2 + 0.2}}), p_off, 2e-3);  // the table: the nearest of 1025 cosines
   // Still the geometric mean over cues (Eq. 6), of the mixture's likelihoods.
   EXPECT_NEAR(m.likelihood(at, {{0, kPi / 2}, {2, 0.0}}), std::sqrt((1 - e) * std::exp(-10.0) + e), 1e-6);
   // Outliers must be a probability below 1.
