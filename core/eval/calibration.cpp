@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/common/error.hpp"
+#include "core/common/overloaded.hpp"
 #include "core/eval/log_truth.hpp"
 #include "core/eval/metrics.hpp"
 #include "core/localization/beam_end_model.hpp"
@@ -15,18 +16,6 @@
 namespace floorcue {
 
 namespace {
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
-
-bool moved_enough(const Pose2& motion, const UpdateSection& u) {
-  return std::hypot(motion.x_m, motion.y_m) >= u.min_distance_m ||
-         std::abs(motion.yaw_rad) >= u.min_rotation_rad;
-}
 
 void collect_log(const std::filesystem::path& path, const LocalizerConfig& base, const BeamEndModel& beam_end,
                  CalibrationData& out) {
@@ -50,7 +39,7 @@ void collect_log(const std::filesystem::path& path, const LocalizerConfig& base,
                        return;
                      }
                      const Pose2 u = between(*chunk_start_odom, r.pose);
-                     if (!moved_enough(u, base.update)) return;
+                     if (!base.update.moved_enough(u)) return;
                      const std::optional<Pose2> a = interpolate_ground_truth(gt, chunk_start_t);
                      const std::optional<Pose2> b = interpolate_ground_truth(gt, r.t_s);
                      if (a && b) out.motion.push_back(motion_sample(u, between(*a, *b)));
@@ -60,7 +49,7 @@ void collect_log(const std::filesystem::path& path, const LocalizerConfig& base,
                    [&](const ScanRecord& r) {
                      for (const MergedScan& scan : assembler.add(r)) {
                        const Pose2 odom_now = last_odom.value_or(Pose2{});
-                       if (odom_at_last_lidar && !moved_enough(between(*odom_at_last_lidar, odom_now), base.update))
+                       if (odom_at_last_lidar && !base.update.moved_enough(between(*odom_at_last_lidar, odom_now)))
                          continue;
                        const std::optional<Pose2> pose = interpolate_ground_truth(gt, scan.t_s);
                        if (!pose) continue;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/common/error.hpp"
+#include "core/common/overloaded.hpp"
 #include "core/localization/resampling.hpp"
 
 namespace floorcue {
@@ -12,14 +13,6 @@ namespace {
 
 constexpr uint64_t kMainStream = 1;
 constexpr uint64_t kMotionStream = 2;
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-// Spelled out for clang 14 (the fuzzing build), which does not deduce aggregates' arguments.
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 MotionModel make_motion_model(const MotionSection& m) {
   // The section's floor replaces the model's own.
@@ -46,11 +39,6 @@ const Level& level_at(const SemanticMap& map, size_t index) {
   const Level& level = map.levels[index];
   if (level.floor_plan.grid.empty()) throw Error("level \"" + level.id + "\" has no floor plan image loaded");
   return level;
-}
-
-bool moved_enough(const Pose2& motion, const UpdateSection& u) {
-  return std::hypot(motion.x_m, motion.y_m) >= u.min_distance_m ||
-         std::abs(motion.yaw_rad) >= u.min_rotation_rad;
 }
 
 }  // namespace
@@ -236,7 +224,7 @@ void Localizer::handle_odometry(const OdomRecord& odom) {
   last_odom_ = odom.pose;
   if (!initialized_) return;
   chunk_ = compose(chunk_, increment);
-  if (moved_enough(chunk_, config_.update)) draw_motion_noise();
+  if (config_.update.moved_enough(chunk_)) draw_motion_noise();
 }
 
 void Localizer::apply_pending_motion() {
@@ -266,7 +254,7 @@ void Localizer::handle_scan(const MergedScan& scan) {
   ++stats_.merged_scans;
   if (!initialized_) return;
   const Pose2 odom_now = last_odom_.value_or(Pose2{});
-  if (had_lidar_update_ && !moved_enough(between(odom_at_last_lidar_, odom_now), config_.update)) return;
+  if (had_lidar_update_ && !config_.update.moved_enough(between(odom_at_last_lidar_, odom_now))) return;
   had_lidar_update_ = true;
   odom_at_last_lidar_ = odom_now;
   BeamEnds ends = scan.ends;
@@ -300,7 +288,7 @@ void Localizer::flush_frame() {
   if (!initialized_ || !semantic_ || frame.cues.empty()) return;
   const Pose2 odom_now = last_odom_.value_or(Pose2{});
   if (config_.semantic.gate_on_motion && had_semantic_update_ &&
-      !moved_enough(between(odom_at_last_semantic_, odom_now), config_.update)) {
+      !config_.update.moved_enough(between(odom_at_last_semantic_, odom_now))) {
     return;
   }
   had_semantic_update_ = true;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -51,6 +52,10 @@ struct MotionSection {
 struct UpdateSection {
   double min_distance_m = 0.1;     // d_xy
   double min_rotation_rad = 0.03;  // d_theta
+  // The robot moved d_xy or turned d_theta in `motion` (an odometry increment).
+  [[nodiscard]] bool moved_enough(const Pose2& motion) const {
+    return std::hypot(motion.x_m, motion.y_m) >= min_distance_m || std::abs(motion.yaw_rad) >= min_rotation_rad;
+  }
 };
 
 struct LidarSection {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/eval/metrics.hpp"
+#include "core/common/overloaded.hpp"
 #include "core/eval/runner.hpp"
 #include "core/log/log_reader.hpp"
 #include "core/log/log_writer.hpp"
@@ -15,13 +16,6 @@
 
 namespace floorcue {
 namespace {
-
-template <class... Ts>
-struct Overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-Overloaded(Ts...) -> Overloaded<Ts...>;
 
 std::vector<LogRecord> read_all(const std::filesystem::path& log, LogHeader* header = nullptr) {
   LogReader reader(log);
