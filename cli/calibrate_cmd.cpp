@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <limits>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -69,8 +69,9 @@ struct Tracking {
   int runs = 0;
 };
 
-Tracking track(const SemanticMap& map, const std::string& map_path, const std::vector<std::filesystem::path>& logs,
-               const LocalizerConfig& config, const CalibrateOptions& o, size_t level, const char* label) {
+Tracking track(const SemanticMap& map, const std::string& map_path,
+               const std::vector<std::filesystem::path>& logs, const LocalizerConfig& config,
+               const CalibrateOptions& o, size_t level, const char* label) {
   EvaluationOptions e;
   e.methods = {Method::kMcl};
   e.runs = 1;
@@ -106,20 +107,23 @@ int run_calibrate(const CalibrateOptions& o) {
   const CalibrationResult result = calibrate(data, base);
   const LocalizerConfig fitted = calibrated_config(base, result);
   const OmniMotionConfig& a = result.omni;
-  std::printf("samples:   %zu motion updates, %zu scans (%zu beams) at the true pose\n", result.motion_samples,
-              result.scans, result.beams);
+  std::printf("samples:   %zu motion updates, %zu scans (%zu beams) at the true pose\n",
+              result.motion_samples, result.scans, result.beams);
   std::printf("odometry:  rms error per update %.4f m along, %.4f m sideways, %.4f rad\n", result.rms_along_m,
               result.rms_strafe_m, result.rms_rot_rad);
-  std::printf("motion:    omni, alphas %.4g %.4g %.4g %.4g %.4g (rot<-rot, rot<-trans, trans<-trans, trans<-rot, "
-              "strafe<-trans)\n",
-              a.alpha1, a.alpha2, a.alpha3, a.alpha4, a.alpha5);
-  std::printf("lidar:     sigma_obs_m %.4f (was %.4f)\n", result.sigma_obs_m, base.lidar.beam_end.sigma_obs_m);
+  std::printf(
+      "motion:    omni, alphas %.4g %.4g %.4g %.4g %.4g (rot<-rot, rot<-trans, trans<-trans, trans<-rot, "
+      "strafe<-trans)\n",
+      a.alpha1, a.alpha2, a.alpha3, a.alpha4, a.alpha5);
+  std::printf("lidar:     sigma_obs_m %.4f (was %.4f)\n", result.sigma_obs_m,
+              base.lidar.beam_end.sigma_obs_m);
   write_file_atomic(o.output, dump_canonical(to_json(fitted)));
   std::printf("wrote %s\n", o.output.c_str());
   if (o.no_check) return kExitOk;
   // Tracking from each log's first ground-truth pose, mcl, as `floorcue evaluate --track`.
-  if (!o.quiet) std::cerr << "tracking the logs with the " << (o.config.empty() ? "default" : "given")
-                          << " and the calibrated configuration...\n";
+  if (!o.quiet)
+    std::cerr << "tracking the logs with the " << (o.config.empty() ? "default" : "given")
+              << " and the calibrated configuration...\n";
   const Tracking before = track(map, o.map, logs, base, o, level, "before");
   const Tracking after = track(map, o.map, logs, fitted, o, level, "after");
   std::printf("tracking:  %-12s ATE %.3f m, lost %.1f %% of the time, %d/%d runs successful\n",
@@ -137,7 +141,8 @@ void register_calibrate(CLI::App& app, Runner& run) {
       "Fit the localizer's odometry noise (omni alphas, by maximum likelihood of the odometry against the "
       "ground truth) and beam-end sigma (from the residuals at the true pose) to logs with ground truth, "
       "and show the tracking before and after (docs/localizer.md)");
-  sub->add_option("map", o->map, "The map the logs were recorded in (native, MAPhisto folder or map_server YAML)")
+  sub->add_option("map", o->map,
+                  "The map the logs were recorded in (native, MAPhisto folder or map_server YAML)")
       ->required();
   sub->add_option("logs", o->logs, "Logs with odometry, LiDAR and ground truth")->required();
   sub->add_option("-o,--output", o->output, "localizer.json to write: the base config with the fitted values")
@@ -146,7 +151,8 @@ void register_calibrate(CLI::App& app, Runner& run) {
   sub->add_option("--level", o->level, "Level id (default: the first)");
   sub->add_option("--particles", o->particles, "Particles of the before/after tracking runs (default 2000)");
   sub->add_option("--seed", o->seed, "Seed of the tracking runs (default 1)");
-  sub->add_option("--track", o->track_std, "Initial std SX,SY,SYAW around the first ground-truth pose (default 0.2,0.2,0.1)");
+  sub->add_option("--track", o->track_std,
+                  "Initial std SX,SY,SYAW around the first ground-truth pose (default 0.2,0.2,0.1)");
   sub->add_option("--threads", o->threads, "Runs in parallel (default: all cores)");
   sub->add_flag("--no-check", o->no_check, "Only fit and write; skip the before/after tracking");
   sub->add_flag("-q,--quiet", o->quiet, "No notes on stderr");

@@ -30,41 +30,43 @@ void collect_log(const std::filesystem::path& path, const LocalizerConfig& base,
   const double sigma = beam_end.config().sigma_obs_m;
   const double log_norm = -std::log(std::sqrt(2.0 * std::numbers::pi) * sigma);
   while (const std::optional<LogRecord> record = reader.next()) {
-    std::visit(Overloaded{
-                   [&](const OdomRecord& r) {
-                     last_odom = r.pose;
-                     if (!chunk_start_odom) {
-                       chunk_start_odom = r.pose;
-                       chunk_start_t = r.t_s;
-                       return;
-                     }
-                     const Pose2 u = between(*chunk_start_odom, r.pose);
-                     if (!base.update.moved_enough(u)) return;
-                     const std::optional<Pose2> a = interpolate_ground_truth(gt, chunk_start_t);
-                     const std::optional<Pose2> b = interpolate_ground_truth(gt, r.t_s);
-                     if (a && b) out.motion.push_back(motion_sample(u, between(*a, *b)));
-                     chunk_start_odom = r.pose;
-                     chunk_start_t = r.t_s;
-                   },
-                   [&](const ScanRecord& r) {
-                     for (const MergedScan& scan : assembler.add(r)) {
-                       const Pose2 odom_now = last_odom.value_or(Pose2{});
-                       if (odom_at_last_lidar && !base.update.moved_enough(between(*odom_at_last_lidar, odom_now)))
-                         continue;
-                       const std::optional<Pose2> pose = interpolate_ground_truth(gt, scan.t_s);
-                       if (!pose) continue;
-                       odom_at_last_lidar = odom_now;
-                       const BeamEnds ends = subsample_beams(scan.ends, base.lidar.max_beams);
-                       if (ends.size() == 0) continue;
-                       // likelihood = N exp(-m / (2 sigma^2)): m, the mean squared truncated distance.
-                       const double m = -2.0 * sigma * sigma * (std::log(beam_end.likelihood(*pose, ends)) - log_norm);
-                       out.scan_mean_sq_m2.push_back(std::max(0.0, m));
-                       out.beams += ends.size();
-                     }
-                   },
-                   [](const auto&) {},
-               },
-               *record);
+    std::visit(
+        Overloaded{
+            [&](const OdomRecord& r) {
+              last_odom = r.pose;
+              if (!chunk_start_odom) {
+                chunk_start_odom = r.pose;
+                chunk_start_t = r.t_s;
+                return;
+              }
+              const Pose2 u = between(*chunk_start_odom, r.pose);
+              if (!base.update.moved_enough(u)) return;
+              const std::optional<Pose2> a = interpolate_ground_truth(gt, chunk_start_t);
+              const std::optional<Pose2> b = interpolate_ground_truth(gt, r.t_s);
+              if (a && b) out.motion.push_back(motion_sample(u, between(*a, *b)));
+              chunk_start_odom = r.pose;
+              chunk_start_t = r.t_s;
+            },
+            [&](const ScanRecord& r) {
+              for (const MergedScan& scan : assembler.add(r)) {
+                const Pose2 odom_now = last_odom.value_or(Pose2{});
+                if (odom_at_last_lidar && !base.update.moved_enough(between(*odom_at_last_lidar, odom_now)))
+                  continue;
+                const std::optional<Pose2> pose = interpolate_ground_truth(gt, scan.t_s);
+                if (!pose) continue;
+                odom_at_last_lidar = odom_now;
+                const BeamEnds ends = subsample_beams(scan.ends, base.lidar.max_beams);
+                if (ends.size() == 0) continue;
+                // likelihood = N exp(-m / (2 sigma^2)): m, the mean squared truncated distance.
+                const double m =
+                    -2.0 * sigma * sigma * (std::log(beam_end.likelihood(*pose, ends)) - log_norm);
+                out.scan_mean_sq_m2.push_back(std::max(0.0, m));
+                out.beams += ends.size();
+              }
+            },
+            [](const auto&) {},
+        },
+        *record);
   }
 }
 
@@ -107,10 +109,12 @@ CalibrationData collect_calibration_data(const SemanticMap& map, size_t level,
   if (logs.empty()) throw Error("no log to calibrate on");
   if (level >= map.levels.size()) throw Error("the map has no level " + std::to_string(level));
   const Level& lv = map.levels[level];
-  const BeamEndModel beam_end(lidar_obstacle_grid(map, lv, base.lidar.obstacle_margin_m), base.lidar.beam_end);
+  const BeamEndModel beam_end(lidar_obstacle_grid(map, lv, base.lidar.obstacle_margin_m),
+                              base.lidar.beam_end);
   CalibrationData data;
   for (const std::filesystem::path& log : logs) collect_log(log, base, beam_end, data);
-  if (data.motion.empty()) throw Error("the logs have no odometry with ground truth to calibrate the motion on");
+  if (data.motion.empty())
+    throw Error("the logs have no odometry with ground truth to calibrate the motion on");
   if (data.scan_mean_sq_m2.empty()) throw Error("the logs have no LiDAR scan with ground truth");
   return data;
 }

@@ -64,8 +64,9 @@ struct CalibrationResult {
 
 // The maximum-likelihood alphas for `samples` with the given floor (each alpha starts at
 // `start` and takes `iterations` steps).
-[[nodiscard]] OmniMotionConfig fit_omni_alphas(const std::vector<MotionSample>& samples, MotionNoiseFloor floor,
-                                               int iterations = 2000, double start = 0.01);
+[[nodiscard]] OmniMotionConfig fit_omni_alphas(const std::vector<MotionSample>& samples,
+                                               MotionNoiseFloor floor, int iterations = 2000,
+                                               double start = 0.01);
 
 [[nodiscard]] CalibrationResult calibrate(const CalibrationData& data, const LocalizerConfig& base);
 

@@ -145,8 +145,8 @@ cv::Mat seed_labels(const cv::Mat& passable, const cv::Mat& clearance, const Sep
         std::swap(a, b);
       }
       const int lower = peak_cell[static_cast<size_t>(b)];
-      if (rule.separates(
-              {static_cast<double>(clearance.at<float>(i)), static_cast<double>(clearance.at<float>(lower))})) {
+      if (rule.separates({static_cast<double>(clearance.at<float>(i)),
+                          static_cast<double>(clearance.at<float>(lower))})) {
         seed[static_cast<size_t>(lower)] = true;
       }
       parent[static_cast<size_t>(b)] = a;

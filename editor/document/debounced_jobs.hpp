@@ -47,7 +47,8 @@ class DebouncedJobs {
     pool_.start([owner = owner_, generation = generation_, job, deliver]() mutable {
       auto result = job();
       QMetaObject::invokeMethod(
-          owner, [generation, deliver, r = std::move(result)]() mutable { deliver(generation, std::move(r)); },
+          owner,
+          [generation, deliver, r = std::move(result)]() mutable { deliver(generation, std::move(r)); },
           Qt::QueuedConnection);
     });
   }

@@ -113,7 +113,9 @@ int main(int argc, char** argv) {
     const LocalizerConfig base = a.config.empty() ? LocalizerConfig{} : load_localizer_config(a.config);
     const fs::path tmp = fs::temp_directory_path() / ("floorcue-carmen-" + std::to_string(::getpid()));
     fs::create_directories(tmp);
-    std::printf("| run | mode | seed | success | ATE m | lost %% | convergence s | particles min/mean/max | wall s |\n");
+    std::printf(
+        "| run | mode | seed | success | ATE m | lost %% | convergence s | particles min/mean/max | wall s "
+        "|\n");
     std::printf("|---|---|---|---|---:|---:|---:|---|---:|\n");
     for (const std::string& run : a.runs) {
       const fs::path dir = a.data / run;
@@ -133,8 +135,8 @@ int main(int argc, char** argv) {
                       global ? "global" : "tracking", static_cast<unsigned long long>(c.seed),
                       r.metrics.success ? "yes" : "no", opt(r.metrics.ate_m, 3).c_str(),
                       100 * (r.metrics.convergence_s ? r.metrics.diverged_fraction : 1.0),
-                      opt(r.metrics.convergence_s, 1).c_str(), r.stats.particles_min, r.stats.particles_mean(),
-                      r.stats.particles_max, r.wall_s);
+                      opt(r.metrics.convergence_s, 1).c_str(), r.stats.particles_min,
+                      r.stats.particles_mean(), r.stats.particles_max, r.wall_s);
           std::fflush(stdout);
         }
       }

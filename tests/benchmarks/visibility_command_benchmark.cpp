@@ -63,7 +63,8 @@ std::pair<double, double> run_child(const std::vector<std::string>& args) {
   const auto start = Clock::now();
   const pid_t pid = fork();
   if (pid == 0) {
-    if (std::freopen("/dev/null", "w", stdout) == nullptr || std::freopen("/dev/null", "w", stderr) == nullptr)
+    if (std::freopen("/dev/null", "w", stdout) == nullptr ||
+        std::freopen("/dev/null", "w", stderr) == nullptr)
       _exit(127);
     execv(argv[0], argv.data());
     _exit(127);
@@ -82,7 +83,8 @@ floorcue::SemanticMap load(const fs::path& path) {
 }
 
 void print(const char* what, const Series& s, const char* unit, int decimals) {
-  std::printf("  %-44s min %.*f %s, median %.*f %s\n", what, decimals, s.min(), unit, decimals, s.median(), unit);
+  std::printf("  %-44s min %.*f %s, median %.*f %s\n", what, decimals, s.min(), unit, decimals, s.median(),
+              unit);
 }
 
 }  // namespace
@@ -108,9 +110,10 @@ int main(int argc, char** argv) {
     std::printf("%s not found\n", map_path.string().c_str());
     return 1;
   }
-  const fs::path out = fs::temp_directory_path() / ("visibility_command_benchmark." + std::to_string(getpid()));
-  std::printf("map: %s, %d runs, builder threads %d (0 = all cores), %u cores\n", map_path.string().c_str(), runs,
-              threads, std::thread::hardware_concurrency());
+  const fs::path out =
+      fs::temp_directory_path() / ("visibility_command_benchmark." + std::to_string(getpid()));
+  std::printf("map: %s, %d runs, builder threads %d (0 = all cores), %u cores\n", map_path.string().c_str(),
+              runs, threads, std::thread::hardware_concurrency());
 
   Series whole_s, whole_mb, start_s, start_mb;
   for (int r = 0; r < runs; ++r) {
@@ -146,7 +149,8 @@ int main(int argc, char** argv) {
     if (r == 0) import_mib = hwm_mib();
     t = Clock::now();
     std::vector<floorcue::VisibilityMap> levels;
-    for (size_t i = 0; i < map.levels.size(); ++i) levels.push_back(floorcue::VisibilityMap::build(map, i, config));
+    for (size_t i = 0; i < map.levels.size(); ++i)
+      levels.push_back(floorcue::VisibilityMap::build(map, i, config));
     build_s.add(seconds_since(t));
     if (r == 0) build_mib = hwm_mib();
     t = Clock::now();
@@ -158,9 +162,10 @@ int main(int argc, char** argv) {
   print("import (map and floor plan images)", import_s, "s", 3);
   print("build (VisibilityMap::build, every level)", build_s, "s", 3);
   print("write (save_visibility_cache)", write_s, "s", 3);
-  std::printf("  peak RSS of this process, first run: %.1f MiB at start, %.1f after import, %.1f after build, "
-              "%.1f after write\n",
-              start_mib, import_mib, build_mib, write_mib);
+  std::printf(
+      "  peak RSS of this process, first run: %.1f MiB at start, %.1f after import, %.1f after build, "
+      "%.1f after write\n",
+      start_mib, import_mib, build_mib, write_mib);
   std::error_code ec;
   fs::remove(out, ec);
   return 0;

@@ -47,7 +47,8 @@ bool is_program_under_build(const std::string& word) {
   static const std::regex build_dir("build[-A-Za-z0-9_]*");
   if (!std::regex_match(first, build_dir)) return false;
   const bool in_program_dir = word.find("/tests/") != std::string::npos ||
-                              word.find("/cli/") != std::string::npos || word.find("/editor/") != std::string::npos;
+                              word.find("/cli/") != std::string::npos ||
+                              word.find("/editor/") != std::string::npos;
   return in_program_dir && fs::path(word).filename().string().find('.') == std::string::npos;
 }
 

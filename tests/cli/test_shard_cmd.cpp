@@ -75,18 +75,10 @@ TEST(ShardCmd, EvaluateShardsMergeToTheUnshardedReportByteForByte) {
   EXPECT_EQ(timings["runs"].size(), 8U);
 }
 
-// MAP_B: the office with its corridor renamed (the same geometry and objects).
-fs::path write_renamed_copy(const fs::path& map_a, const fs::path& map_b) {
-  SemanticMap b = load_semantic_map(map_a);
-  b.levels[0].find_room(1)->name = "hall";
-  save_semantic_map(b, map_b);
-  return map_b;
-}
-
 TEST(ShardCmd, CompareShardsMergeToTheUnshardedComparisonByteForByte) {
   TempDir tmp;
   const fs::path a = test::write_office_map(tmp.path());
-  const fs::path b = write_renamed_copy(a, tmp / "office-b.floorcue.json");
+  const fs::path b = test::write_renamed_copy(a, tmp / "office-b.floorcue.json");
   const fs::path log = test::write_office_log(tmp / "corridor.jsonl", {{1, 1}, {4, 1}});
   const fs::path config = test::write_tracking_config(tmp / "localizer.json", {1, 1, 0});
   // 2 maps x 1 log x 2 methods x 2 runs = 8 runs: shards 1, 2 run MAP_A's, 3, 4 MAP_B's.

@@ -49,4 +49,13 @@ inline std::filesystem::path write_tracking_config(const std::filesystem::path& 
   return path;
 }
 
+// MAP_B of the compare tests: the office with its corridor renamed (the same geometry and objects).
+inline std::filesystem::path write_renamed_copy(const std::filesystem::path& map_a,
+                                                const std::filesystem::path& map_b) {
+  SemanticMap b = load_semantic_map(map_a);
+  b.levels[0].find_room(1)->name = "hall";
+  save_semantic_map(b, map_b);
+  return map_b;
+}
+
 }  // namespace floorcue::test

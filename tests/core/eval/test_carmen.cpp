@@ -21,8 +21,9 @@ const char* const kRuns[] = {"csail", "freiburg-101", "fhw", "edmonton", "belgio
 
 std::filesystem::path run_dir(const std::string& run) { return test::shared_data_dir() / "carmen" / run; }
 
-EvaluatedRun track(const SemanticMap& map, const std::filesystem::path& map_path, const std::filesystem::path& log,
-                   const LocalizerConfig& config, const std::filesystem::path& runs_dir) {
+EvaluatedRun track(const SemanticMap& map, const std::filesystem::path& map_path,
+                   const std::filesystem::path& log, const LocalizerConfig& config,
+                   const std::filesystem::path& runs_dir) {
   EvaluationOptions o;
   o.methods = {Method::kMcl};
   o.runs = 1;
@@ -43,7 +44,8 @@ TEST_P(CarmenRun, TracksWithTheDefaultConfiguration) {
   const std::filesystem::path dir = run_dir(GetParam());
   const SemanticMap map = semantic_map_from_map_server(dir / "map.yaml");
   test::TempDir tmp;
-  const EvaluatedRun run = track(map, dir / "map.yaml", dir / "log.jsonl.gz", LocalizerConfig{}, tmp / "runs");
+  const EvaluatedRun run =
+      track(map, dir / "map.yaml", dir / "log.jsonl.gz", LocalizerConfig{}, tmp / "runs");
   ASSERT_TRUE(run.metrics.ate_m) << GetParam() << " never converged";
   EXPECT_TRUE(run.metrics.success) << GetParam() << ": lost " << 100 * run.metrics.diverged_fraction
                                    << " % of the time";

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "core/eval/metrics.hpp"
 #include "core/common/overloaded.hpp"
+#include "core/eval/metrics.hpp"
 #include "core/eval/runner.hpp"
 #include "core/log/log_reader.hpp"
 #include "core/log/log_writer.hpp"
@@ -67,7 +67,8 @@ TEST(KidnappedRobot, IsFoundAgainWithin30Seconds) {
     return tmp / name;
   };
   const double kidnap_s = 30.0;
-  splice(simulate({2.2, 10.0}, "a.jsonl"), simulate({14.5, 2.5}, "b.jsonl"), kidnap_s, tmp / "kidnapped.jsonl");
+  splice(simulate({2.2, 10.0}, "a.jsonl"), simulate({14.5, 2.5}, "b.jsonl"), kidnap_s,
+         tmp / "kidnapped.jsonl");
 
   EvaluationOptions o;
   o.methods = {Method::kSmcl};
@@ -85,7 +86,8 @@ TEST(KidnappedRobot, IsFoundAgainWithin30Seconds) {
   for (size_t i = 0; i + 1 < errors.size(); ++i) {
     const double dt = errors[i + 1].t_s - errors[i].t_s;
     if (errors[i].t_s < kidnap_s && !errors[i].converged) lost_before_s += dt;
-    if (errors[i].t_s > kidnap_s + 0.5 && !back_s && errors[i].translation_m <= 0.3) back_s = errors[i].t_s - kidnap_s;
+    if (errors[i].t_s > kidnap_s + 0.5 && !back_s && errors[i].translation_m <= 0.3)
+      back_s = errors[i].t_s - kidnap_s;
   }
   EXPECT_LT(lost_before_s, 1.0);
   ASSERT_TRUE(back_s) << "never found again";

@@ -67,8 +67,8 @@ class TwinOffices {
       fill_cells(g, c + 10, 86, c + 27, 87, 0);  // door gap
       const int left = k == 0 ? 0 : c - 1;
       const int right = k == 3 ? kWidth - 1 : c + kOfficeW;
-      level.rooms.push_back({k + 1, "Office " + std::to_string(101 + k), "office",
-                             cell_polygon(g, left, 0, right, 86)});
+      level.rooms.push_back(
+          {k + 1, "Office " + std::to_string(101 + k), "office", cell_polygon(g, left, 0, right, 86)});
       // The door rectangle reaches one row into the office and into the corridor, so the
       // MAPhisto export lists it in both rooms and the import merges it again.
       level.objects.push_back({10 * (k + 1), "door", cell_rect(g, c + 10, 85, c + 27, 88)});
@@ -107,8 +107,8 @@ class TwinOffices {
   template <size_t N>
   void furnish(int k, const Placed (&items)[N]) {
     for (size_t i = 0; i < N; ++i) {
-      map_.levels[0].objects.push_back({furniture_id(k, static_cast<int>(i)), items[i].class_name,
-                                        cells(k, items[i])});
+      map_.levels[0].objects.push_back(
+          {furniture_id(k, static_cast<int>(i)), items[i].class_name, cells(k, items[i])});
     }
   }
   void add(int k, const Placed& p) {
