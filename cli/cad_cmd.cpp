@@ -168,10 +168,9 @@ void add_import_flags(CLI::App* sub, CadCmdOptions& o) {
 
 void register_cad(CLI::App& app, Runner& run) {
   auto o = std::make_shared<CadCmdOptions>();
-  CLI::App* cad = app.add_subcommand(
-      "cad", cad_support_available() ? "Semantic maps from CAD floor plans (DXF, DWG R2000, SVG)"
-                                     : "Semantic maps from CAD floor plans (not in this build: it has no CAD "
-                                       "support, GDAL was not found when it was built)");
+  // Not cad_support_available() here: that loads the formats plugin, which every command would
+  // then pay for (core/formats/formats_plugin.hpp). A build without it says so when run.
+  CLI::App* cad = app.add_subcommand("cad", "Semantic maps from CAD floor plans (DXF, DWG R2000, SVG)");
   cad->require_subcommand(1);
 
   CLI::App* layers = cad->add_subcommand("layers",

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <functional>
 #include <iostream>
 #include <utility>
 #include <vector>
@@ -25,7 +26,8 @@ int run_cli(int argc, const char* const* argv) {
       "in Floor Plan Maps\").\n\nExit codes: 0 success, 1 findings or failed checks, 2 usage or I/O errors.",
       "floorcue"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", version_text(),
+  // Computed only when asked for: the CAD line loads the formats plugin.
+  app.set_version_flag("--version", std::function<std::string()>([] { return version_text(); }),
                        "The version, the git commit and the optional parts built in");
   Runner run;
   auto commands = registry();

@@ -25,6 +25,8 @@ function(floorcue_install_core)
   target_include_directories(floorcue_core INTERFACE "$<INSTALL_INTERFACE:${include_dir}>")
   set_target_properties(floorcue_core PROPERTIES EXPORT_NAME core)
   install(TARGETS floorcue_core EXPORT floorcueTargets ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+  # The formats plugin, where the programs look for it (core/formats/formats_plugin.hpp).
+  install(TARGETS floorcue_formats LIBRARY DESTINATION "${FLOORCUE_FORMATS_INSTALL_DIR}")
   # `cmake --install --strip` and the Debian package (CPACK_STRIP_FILES) strip the binaries;
   # CMake leaves static libraries alone, and the core's debug information is most of its size.
   install(CODE "if(CMAKE_INSTALL_DO_STRIP)
@@ -34,11 +36,8 @@ function(floorcue_install_core)
   install(EXPORT floorcueTargets NAMESPACE floorcue:: DESTINATION "${cmake_dir}")
 
   # floorcue::core is a static library: what it links privately, the program links too, so the
-  # config finds those packages as well (the ROS 1 libraries are linked by path).
-  set(FLOORCUE_CONFIG_GDAL OFF)
-  if(GDAL_FOUND)
-    set(FLOORCUE_CONFIG_GDAL ON)
-  endif()
+  # config finds those packages as well (the ROS 1 libraries are linked by path). GDAL is the
+  # formats plugin's, which the program loads at run time.
   set(FLOORCUE_CONFIG_SQLITE ${FLOORCUE_ROS2_BAG})
   configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/floorcueConfig.cmake.in"
                                 "${PROJECT_BINARY_DIR}/floorcueConfig.cmake" INSTALL_DESTINATION "${cmake_dir}")

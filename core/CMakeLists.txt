@@ -2,17 +2,21 @@
 # Sources are globbed per module folder so that adding a file needs no edit here.
 file(GLOB_RECURSE FLOORCUE_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 
+# The formats plugin (core/formats/formats_plugin.hpp) is built from core/formats/module/ and
+# core/cad/gdal/ below, not into the core.
+list(FILTER FLOORCUE_CORE_SOURCES EXCLUDE REGEX "/core/(cad/gdal|formats/module)/")
 # CAD drawings (DXF, DWG, SVG; docs/cad-import.md) are read through GDAL/OGR, an optional
-# dependency (Debian libgdal-dev). Only core/cad/gdal/ needs it: without GDAL those sources are
-# left out and read_cad_drawing() says that this build has no CAD support.
+# dependency (Debian libgdal-dev). Without GDAL the plugin has no drawing reader and
+# read_cad_drawing() says that this build has no CAD support.
 find_package(GDAL CONFIG QUIET)
 if(NOT GDAL_FOUND)
   find_package(GDAL QUIET)  # CMake's FindGDAL module
 endif()
 if(NOT GDAL_FOUND)
   message(STATUS "GDAL not found: building without CAD drawing import")
-  list(FILTER FLOORCUE_CORE_SOURCES EXCLUDE REGEX "/core/cad/gdal/")
 endif()
+# PNG through libpng directly (core/map/image_codec.hpp), not OpenCV's imgcodecs.
+find_package(PNG REQUIRED)
 
 # ROS bag import (core/rosbag/, `floorcue import rosbag`), optional: ROS 1 bags through Debian's
 # rosbag_storage (librosbag-storage-dev; the message headers libsensor-msgs-dev, libnav-msgs-dev,
@@ -82,13 +86,38 @@ add_library(floorcue::core ALIAS floorcue_core)
 target_include_directories(floorcue_core PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>")
 target_link_libraries(floorcue_core PUBLIC Eigen3::Eigen OpenCV::minimal nlohmann_json::nlohmann_json
                                           Threads::Threads
-                                    PRIVATE yaml-cpp ZLIB::ZLIB)
+                                    PRIVATE yaml-cpp ZLIB::ZLIB PNG::PNG ${CMAKE_DL_LIBS})
 # Header-only and used inside core only: not a dependency of the installed library.
 target_link_libraries(floorcue_core PRIVATE $<BUILD_INTERFACE:valijson>)
-if(GDAL_FOUND)  # CAD drawing import, see above
-  target_link_libraries(floorcue_core PRIVATE GDAL::GDAL)
-  target_compile_definitions(floorcue_core PRIVATE FLOORCUE_HAVE_GDAL=1)
+
+# libfloorcue_formats.so: the readers that need GDAL and OpenCV's imgcodecs, loaded by the core
+# on first use (core/formats/formats_plugin.hpp says why). It is put where the programs look for
+# it, ../lib/floorcue/ from their folder, in the build tree as once installed. The few core
+# sources the GDAL reader calls are compiled into it as well (position-independent).
+file(GLOB FLOORCUE_FORMATS_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/formats/module/*.cpp")
+if(GDAL_FOUND)
+  file(GLOB FLOORCUE_GDAL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cad/gdal/*.cpp")
+  list(APPEND FLOORCUE_FORMATS_SOURCES ${FLOORCUE_GDAL_SOURCES} common/error.cpp cad/dxf_header.cpp
+       cad/cad_drawing.cpp)
 endif()
+add_library(floorcue_formats MODULE ${FLOORCUE_FORMATS_SOURCES})
+target_include_directories(floorcue_formats PRIVATE "${PROJECT_SOURCE_DIR}")
+target_link_libraries(floorcue_formats PRIVATE Eigen3::Eigen OpenCV::minimal OpenCV::imgcodecs)
+if(GDAL_FOUND)
+  target_link_libraries(floorcue_formats PRIVATE GDAL::GDAL)
+  target_compile_definitions(floorcue_formats PRIVATE FLOORCUE_HAVE_GDAL=1)
+endif()
+set_target_properties(floorcue_formats PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib/floorcue"
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+floorcue_set_warnings(floorcue_formats)
+add_dependencies(floorcue_core floorcue_formats)  # whatever links the core can load it
+# Where the core looks for it (formats_plugin.cpp; only that file is compiled with these).
+set(FLOORCUE_FORMATS_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/floorcue")
+file(RELATIVE_PATH FLOORCUE_FORMATS_FROM_BINDIR "${CMAKE_INSTALL_FULL_BINDIR}"
+     "${CMAKE_INSTALL_FULL_LIBDIR}/floorcue/libfloorcue_formats.so")
+set_source_files_properties(formats/formats_plugin.cpp PROPERTIES COMPILE_DEFINITIONS
+  "FLOORCUE_FORMATS_PLUGIN_FROM_BINDIR=\"${FLOORCUE_FORMATS_FROM_BINDIR}\";FLOORCUE_FORMATS_PLUGIN_BUILD_PATH=\"$<TARGET_FILE:floorcue_formats>\";FLOORCUE_FORMATS_PLUGIN_INSTALL_PATH=\"${CMAKE_INSTALL_FULL_LIBDIR}/floorcue/libfloorcue_formats.so\"")
 if(FLOORCUE_ROS1_BAG)  # ROS bag import, see above
   get_filename_component(FLOORCUE_ROS_PREFIX_INCLUDE "${FLOORCUE_PLUGINLIB_INCLUDE}" DIRECTORY)
   # Only the ROS 1 reader sees the ROS headers (as system headers: their warnings are not ours).

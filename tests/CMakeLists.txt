@@ -4,7 +4,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_library(floorcue_test_support STATIC support/test_support.cpp)
-target_link_libraries(floorcue_test_support PUBLIC floorcue_core GTest::gtest)
+# The tests check images against OpenCV's own codecs (the programs do not link them).
+target_link_libraries(floorcue_test_support PUBLIC floorcue_core OpenCV::imgcodecs GTest::gtest)
 target_compile_definitions(floorcue_test_support PUBLIC
   FLOORCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FLOORCUE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"

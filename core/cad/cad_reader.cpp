@@ -7,10 +7,7 @@
 #include <system_error>
 
 #include "core/common/error.hpp"
-
-#ifdef FLOORCUE_HAVE_GDAL
-#include "core/cad/gdal/gdal_reader.hpp"
-#endif
+#include "core/formats/formats_plugin.hpp"
 
 namespace floorcue {
 
@@ -44,11 +41,8 @@ void check_dwg_version(const std::filesystem::path& path) {
 }  // namespace
 
 bool cad_support_available() {
-#ifdef FLOORCUE_HAVE_GDAL
-  return true;
-#else
-  return false;
-#endif
+  const FormatsPlugin* plugin = formats_plugin();
+  return plugin != nullptr && plugin->has_gdal;
 }
 
 std::string cad_format_for(const std::filesystem::path& path) {
@@ -63,7 +57,8 @@ CadDrawing read_cad_drawing(const std::filesystem::path& path) {
   if (format.empty()) {
     throw Error("not a drawing floorcue reads (expected a .dxf, .dwg or .svg file)", {path.string()});
   }
-  if (!cad_support_available()) {
+  const FormatsPlugin& plugin = require_formats_plugin("reading a CAD drawing", {path.string()});
+  if (!plugin.has_gdal) {
     throw Error("this build of floorcue has no CAD support (GDAL was not found when it was built)",
                 {path.string()});
   }
@@ -72,10 +67,11 @@ CadDrawing read_cad_drawing(const std::filesystem::path& path) {
     throw Error("is a folder, expected a drawing file", {path.string()});
   if (!std::filesystem::is_regular_file(path, ec)) throw Error("no such drawing file", {path.string()});
   if (format == "DWG") check_dwg_version(path);
-#ifdef FLOORCUE_HAVE_GDAL
   try {
-    return cad_gdal::read_drawing(path, format);
-  } catch (const Error& e) {
+    CadDrawing drawing;
+    throw_if_failed(plugin.read_drawing(path, format, drawing));
+    return drawing;
+  } catch (const Error&) {
     // GDAL's SVG driver takes only the Cloudmade dialect and says nothing about other SVG files.
     if (format == "SVG" && first_bytes(path, 4096).find("cloudmade.com") == std::string::npos) {
       throw Error("GDAL's SVG driver reads only SVG in the Cloudmade vector form (xmlns:cm=\"http://cloudmade.com/\","
@@ -85,9 +81,6 @@ CadDrawing read_cad_drawing(const std::filesystem::path& path) {
     }
     throw;
   }
-#else
-  return {};
-#endif
 }
 
 }  // namespace floorcue

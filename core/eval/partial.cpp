@@ -26,8 +26,7 @@ constexpr const char* kSections[] = {"evaluation", "a", "b"};
 Error file_error(const fs::path& file, const std::string& message) { return Error(message, {file.string()}); }
 
 std::string build_text() {
-  const BuildInfo b = build_info();
-  return "floorcue " + std::string(b.version) + " " + std::string(b.commit);
+  return "floorcue " + std::string(detail::kBuildVersion) + " " + std::string(detail::kBuildCommit);
 }
 
 // The map as the localizer sees it: the model in canonical form and each level's cells.

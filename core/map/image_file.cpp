@@ -8,8 +8,12 @@
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/common/error.hpp"
+#include "core/common/atomic_write.hpp"
+#include "core/formats/formats_plugin.hpp"
+#include "core/map/image_codec.hpp"
 
 namespace floorcue {
 
@@ -118,6 +122,24 @@ std::string refusal(const std::string& what_is_too_large, const ImageSizeLimit& 
          "the limits), so the file is refused: scale the image down and its resolution up";
 }
 
+// What cv::imread(file, flags) makes of the image decoded as it is (IMREAD_UNCHANGED).
+cv::Mat with_flags(const cv::Mat& image, int flags) {
+  if (flags == cv::IMREAD_UNCHANGED) return image;
+  cv::Mat eight_bit = image;
+  if ((flags & cv::IMREAD_ANYDEPTH) == 0 && image.depth() == CV_16U) image.convertTo(eight_bit, CV_8U, 1.0 / 256.0);
+  const int channels = eight_bit.channels();
+  cv::Mat out = eight_bit;
+  if ((flags & cv::IMREAD_COLOR) != 0) {
+    if (channels == 1) cv::cvtColor(eight_bit, out, cv::COLOR_GRAY2BGR);
+    if (channels == 4) cv::cvtColor(eight_bit, out, cv::COLOR_BGRA2BGR);
+  } else if (channels == 3) {
+    cv::cvtColor(eight_bit, out, cv::COLOR_BGR2GRAY);
+  } else if (channels == 4) {
+    cv::cvtColor(eight_bit, out, cv::COLOR_BGRA2GRAY);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::optional<cv::Size> image_file_size(const std::filesystem::path& file) {
@@ -150,15 +172,28 @@ cv::Mat read_image_file(const std::filesystem::path& file, int flags) {
                   {name});
     }
   }
+  const Bytes head = read_head(file, 8);
+  const ImageFormat format = sniff_image_format(std::string_view(reinterpret_cast<const char*>(head.data()), head.size()));
+  if (format != ImageFormat::kOther) {
+    const std::string bytes = read_file(file);
+    cv::Mat image;
+    try {
+      image = format == ImageFormat::kPng ? decode_png(bytes, name) : decode_pnm(bytes, name);
+    } catch (const Error&) {
+      throw Error("cannot decode image (not a PNG, PGM or other supported format)", {name});
+    }
+    return with_flags(image, flags);
+  }
+  // Other formats through OpenCV's imgcodecs, in the formats plugin.
+  const FormatsPlugin& plugin = require_formats_plugin("decoding an image other than PNG or PNM", {name});
   cv::Mat image;
-  try {
-    image = cv::imread(name, flags);
-  } catch (const cv::Exception& e) {
+  const FormatsPluginResult result = plugin.read_image(file, flags, image);
+  if (!result.ok) {
     // A format whose header image_file_size does not read still meets OpenCV's size check.
-    if (e.err.find("CV_IO_MAX_IMAGE") != std::string::npos) {
+    if (result.message.find("CV_IO_MAX_IMAGE") != std::string::npos) {
       throw Error(refusal("the image's size (in its header)", limit), {name});
     }
-    throw Error("cannot decode image: " + e.err, {name});
+    throw Error("cannot decode image: " + result.message, {name});
   }
   if (image.empty()) throw Error("cannot decode image (not a PNG, PGM or other supported format)", {name});
   return image;

@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
@@ -10,6 +12,8 @@
 
 #include "core/common/atomic_write.hpp"
 #include "core/common/error.hpp"
+#include "core/formats/formats_plugin.hpp"
+#include "core/map/image_codec.hpp"
 #include "core/map/image_file.hpp"
 
 namespace floorcue {
@@ -213,10 +217,19 @@ void save_occupancy_image(const OccupancyGrid& grid, const std::filesystem::path
       img.at<uint8_t>(row, col) = s == CellState::kFree ? 254 : s == CellState::kOccupied ? 0 : 205;
     }
   }
-  std::vector<uchar> bytes;
-  const std::string ext = image_path.extension().string().empty() ? ".png" : image_path.extension().string();
-  if (!cv::imencode(ext, img, bytes)) throw Error("cannot encode image as " + ext, {image_path.string()});
-  write_file_atomic(image_path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  std::string ext = image_path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::string bytes;
+  if (ext.empty() || ext == ".png") {
+    bytes = encode_png_bytes(img, PngCompression{.fast = true});
+  } else if (ext == ".pgm" || ext == ".pnm") {
+    bytes = encode_pgm(img);
+  } else {  // BMP, TIFF, ...: OpenCV's imgcodecs in the formats plugin
+    const FormatsPlugin& plugin = require_formats_plugin("writing a " + ext + " image", {image_path.string()});
+    const FormatsPluginResult result = plugin.encode_image(ext, img, bytes);
+    if (!result.ok) throw Error("cannot encode image as " + ext, {image_path.string()});
+  }
+  write_file_atomic(image_path, bytes);
 }
 
 }  // namespace floorcue

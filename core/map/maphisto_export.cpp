@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <set>
 #include <string>
@@ -12,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/atomic_write.hpp"
+#include "core/map/image_codec.hpp"
 #include "core/map/maphisto.hpp"
 #include "core/map/region_raster.hpp"
 
@@ -47,10 +47,9 @@ struct ExportContext {
   }
 };
 
+// Compressed as cv::imencode does by default, as the MAPhisto tool writes its images.
 void write_png(const fs::path& path, const cv::Mat& img) {
-  std::vector<uchar> bytes;
-  if (!cv::imencode(".png", img, bytes)) throw Error("cannot encode PNG", {path.string()});
-  write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  write_file_atomic(path, encode_png_bytes(img, PngCompression{.fast = true}));
 }
 
 // Room labels (index + 1) painted from the regions (pixel centre inside the polygon).

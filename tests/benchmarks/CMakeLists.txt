@@ -3,7 +3,7 @@ file(GLOB FLOORCUE_BENCHMARKS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.c
 foreach(src ${FLOORCUE_BENCHMARKS})
   get_filename_component(name "${src}" NAME_WE)
   add_executable(${name} "${src}")
-  target_link_libraries(${name} PRIVATE floorcue_core)
+  target_link_libraries(${name} PRIVATE floorcue_core OpenCV::imgcodecs)
   # Default place of the real data set: ../shared/data beside the checkout.
   target_compile_definitions(${name} PRIVATE FLOORCUE_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
                                              FLOORCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,7 +1,7 @@
 // `floorcue visibility build` as a whole command (issue 18: 1.27 s wall and 92 MB peak RSS on
 // JMap against 0.56 s for the builder alone). Prints, over N runs, min and median of:
 //   the whole command: wall time and peak RSS of a child process (wait4's ru_maxrss), and the
-//     same for `floorcue --version` (process start: loading the shared libraries);
+//     same for `floorcue --help` (process start: loading the shared libraries);
 //   each phase in this process, as the command runs them: import (MAPhisto folder or native
 //     map, floor plan images), build (VisibilityMap::build), write (save_visibility_cache),
 //     with the growth of this process's peak RSS in each.
@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
   for (int r = 0; r < runs; ++r) {
     const auto [s, mb] = run_child({floorcue, "visibility", "build", map_path.string(), "-o", out.string(),
                                     "--threads", std::to_string(threads)});
-    const auto [s0, mb0] = run_child({floorcue, "--version"});
+    const auto [s0, mb0] = run_child({floorcue, "--help"});
     if (s < 0 || s0 < 0) {
       std::printf("%s failed\n", floorcue.c_str());
       return 1;
@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
   std::printf("whole command (`floorcue visibility build`, child process; targets 0.8 s, 64 MB):\n");
   print("wall time", whole_s, "s", 3);
   print("peak RSS", whole_mb, "MiB", 1);
-  print("process start (`floorcue --version`) wall", start_s, "s", 3);
+  print("process start (`floorcue --help`) wall", start_s, "s", 3);
   print("process start peak RSS", start_mb, "MiB", 1);
 
   // Peak RSS (VmHWM) after each phase of the first run: what the whole command's peak is made

@@ -7,7 +7,7 @@
 #   its fix) under the same compiler and sanitizers as the rest.
 file(GLOB FLOORCUE_FUZZ_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp")
 add_library(floorcue_fuzz_support STATIC support.cpp maphisto_fixture.cpp)
-target_link_libraries(floorcue_fuzz_support PUBLIC floorcue_core)
+target_link_libraries(floorcue_fuzz_support PUBLIC floorcue_core OpenCV::imgcodecs)
 target_compile_definitions(floorcue_fuzz_support PUBLIC FLOORCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 floorcue_set_warnings(floorcue_fuzz_support)
 if(NOT FLOORCUE_FUZZ)

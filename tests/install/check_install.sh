@@ -13,7 +13,7 @@ mkdir -p "$work"
 prefix=$work/prefix
 cmake --install "$build" --prefix "$prefix" > "$work/install.log" || { cat "$work/install.log"; fail "cmake --install"; }
 
-expected=(bin/floorcue lib/libfloorcue_core.a include/floorcue/core/map/semantic_map.hpp
+expected=(bin/floorcue lib/libfloorcue_core.a lib/floorcue/libfloorcue_formats.so include/floorcue/core/map/semantic_map.hpp
           include/floorcue/core/localization/localizer.hpp include/floorcue/core/common/build_info.hpp
           lib/cmake/floorcue/floorcueConfig.cmake lib/cmake/floorcue/floorcueConfigVersion.cmake
           lib/cmake/floorcue/floorcueTargets.cmake lib/cmake/floorcue/FindOpenCVMinimal.cmake
@@ -35,6 +35,10 @@ if leaks=$(grep -rlF -e "$src" -e "$(cd "$build" && pwd)" "$prefix/lib/cmake" "$
   fail "installed files name the source or build tree: $leaks"
 fi
 "$prefix/bin/floorcue" --version | head -1 | grep -qx "floorcue [0-9.]*" || fail "installed floorcue --version"
+# The installed program loads the installed formats plugin (beside it), not the build tree's.
+loaded=$(LD_DEBUG=files "$prefix/bin/floorcue" --version 2>&1 >/dev/null)
+grep -qF "file=$prefix/lib/floorcue/libfloorcue_formats.so " <<< "$loaded" ||
+  fail "installed floorcue did not load $prefix/lib/floorcue/libfloorcue_formats.so"
 
 launcher=()
 if command -v ccache > /dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi

@@ -19,13 +19,15 @@ grep -qx " Package: floorcue" "$work/info.txt" || fail "Package: floorcue missin
 grep -q "^  floorcue builds, lints .* Long-Term Localization using Semantic Cues" "$work/info.txt" || fail "Description mangled"
 depends=$(sed -n 's/^ Depends: //p' "$work/info.txt")
 [ -n "$depends" ] || { cat "$work/info.txt"; fail "no Depends: (dpkg-shlibdeps)"; }
-for lib in libc6 libstdc++6 libopencv-core libyaml-cpp zlib1g; do
+# libgdal and libopencv-imgcodecs come from the formats plugin (lib/floorcue/), which
+# dpkg-shlibdeps reads like the binaries.
+for lib in libc6 libstdc++6 libopencv-core libopencv-imgcodecs libyaml-cpp zlib1g libpng16; do
   [[ $depends == *"$lib"* ]] || fail "Depends lacks $lib: $depends"
 done
 if [ "$editor" = ON ]; then [[ $depends == *libqt6widgets6* ]] || fail "Depends lacks libqt6widgets6: $depends"; fi
 
 dpkg-deb --contents "$deb" | awk '{print $6}' > "$work/contents.txt"
-expected=(./usr/bin/floorcue ./usr/lib/libfloorcue_core.a ./usr/include/floorcue/core/map/semantic_map.hpp
+expected=(./usr/bin/floorcue ./usr/lib/libfloorcue_core.a ./usr/lib/floorcue/libfloorcue_formats.so ./usr/include/floorcue/core/map/semantic_map.hpp
           ./usr/lib/cmake/floorcue/floorcueConfig.cmake ./usr/lib/cmake/floorcue/floorcueTargets.cmake
           ./usr/share/floorcue/schemas/semantic-map.schema.json)
 if [ "$editor" = ON ]; then
@@ -40,6 +42,9 @@ for bin in "$work"/root/usr/bin/*; do
 done
 version=$("$work/root/usr/bin/floorcue" --version) || fail "floorcue --version from the package"
 echo "$version"
+loaded=$(LD_DEBUG=files "$work/root/usr/bin/floorcue" --version 2>&1 >/dev/null)
+grep -qF "file=$work/root/usr/lib/floorcue/libfloorcue_formats.so " <<< "$loaded" ||
+  fail "the unpacked floorcue did not load the package's formats plugin"
 [[ $(head -1 <<< "$version") =~ ^floorcue\ [0-9]+\.[0-9]+\.[0-9]+$ ]] || fail "unexpected --version: $version"
 if [ "$editor" = ON ]; then
   desktop-file-validate "$work/root/usr/share/applications/floorcue-editor.desktop" || fail "desktop file"
