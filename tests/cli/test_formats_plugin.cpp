@@ -44,6 +44,25 @@ TEST(FormatsPlugin, PngAndPgmMapsNeedNoPlugin) {
   EXPECT_EQ(render.exit_code, 0) << render.err;
 }
 
+// What issue 18 measured: GDAL and imgcodecs, with the ~110 libraries they pull in, cost every
+// process ~45 MiB and ~0.07 s before main. The dynamic loader's own log says what was loaded.
+TEST(FormatsPlugin, MapCommandsLoadNeitherGdalNorImgcodecs) {
+  test::TempDir tmp;
+  ::setenv("LD_DEBUG", "files", 1);
+  const auto vis = test::run_floorcue("visibility build " + shell_quote(demo_map()) + " -o " +
+                                      shell_quote(tmp / "demo.visibility"));
+  const auto lint = test::run_floorcue("lint " + shell_quote(demo_map()));
+  const auto help = test::run_floorcue("--help");
+  ::unsetenv("LD_DEBUG");
+  EXPECT_EQ(vis.exit_code, 0);
+  ASSERT_NE(vis.err.find("file=libopencv_core"), std::string::npos) << "no loader log";
+  for (const auto* r : {&vis, &lint, &help}) {
+    EXPECT_EQ(r->err.find("libgdal"), std::string::npos);
+    EXPECT_EQ(r->err.find("libopencv_imgcodecs"), std::string::npos);
+    EXPECT_EQ(r->err.find("libfloorcue_formats"), std::string::npos);
+  }
+}
+
 TEST(FormatsPlugin, AJpegFloorPlanIsReadThroughThePlugin) {
   test::TempDir tmp;
   const fs::path jpeg = tmp / "plan.jpg";
