@@ -76,8 +76,14 @@ Localizer::Localizer(const SemanticMap& map, size_t level_index, const LogHeader
     stats_.initialization = "tracking";
   } else if (uses_rooms(config_.method)) {
     if (rooms_ == nullptr) {
+      // Sec. III-C: the particles start in rooms of the category the detections suggest, which
+      // the classifier gives. Say what to do instead of only what is missing.
       throw Error(std::string("method ") + to_string(config_.method) +
-                  " needs a room classifier (train-rooms)");
+                  " needs a room classifier to start in rooms of the detected category (`floorcue "
+                  "train-rooms MAP LOG... -o rooms.knn.json`, then --rooms rooms.knn.json); without "
+                  "one, use " +
+                  (config_.method == Method::kHsmcl ? "smcl" : "mcl") +
+                  " or track from a known pose (an initial pose)");
     }
     std::vector<std::string> names;
     for (const ObjectClass& c : map.classes) names.push_back(c.name);

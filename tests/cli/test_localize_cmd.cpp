@@ -83,7 +83,8 @@ TEST(LocalizeCmd, BadInputIsAOneLineErrorWithExitTwo) {
   r = run_floorcue("localize " + map + " " + shell_quote(youbot() / "youbot-11-frames.jsonl") +
                    " --method hmcl -o " + shell_quote(tmp / "e.tum"));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("needs a room classifier"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("method hmcl needs a room classifier"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--rooms rooms.knn.json); without one, use mcl"), std::string::npos) << r.err;
   test::write_text(tmp / "bad.jsonl",
                    "{\"type\":\"header\",\"format\":\"floorcue-log\",\"version\":1}\n{\"type\":\"odom\"}\n");
   r = run_floorcue("localize " + map + " " + shell_quote(tmp / "bad.jsonl") + " --method mcl -o " +
