@@ -13,7 +13,7 @@ namespace floorcue {
 // The formats plugin, libfloorcue_formats.so: the readers and writers that need large libraries,
 // loaded on first use. It holds the CAD drawing reader (GDAL/OGR) and every image format but PNG
 // and PNM (OpenCV's imgcodecs, image_codec.hpp). Linked into the programs, those two libraries
-// and the ~140 they load cost every floorcue process ~45 MB of resident memory and ~0.15 s at
+// and the ~110 more they load cost every floorcue process 40 MiB of resident memory and 0.06 s at
 // start, before main; now only the commands that read a drawing or an unusual image pay it
 // (docs/benchmarks.md, "visibility build as a whole command").
 //

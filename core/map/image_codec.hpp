@@ -10,7 +10,7 @@ namespace floorcue {
 // The two image formats floorcue reads and writes itself: PNG (through libpng) and PNM (P1-P6,
 // the PGM of ROS map_server among them). Other formats (JPEG, BMP, TIFF, ...) are read through
 // OpenCV's imgcodecs in the formats plugin (core/formats/formats_plugin.hpp), which costs every
-// process that loads it ~40 MB and ~0.15 s; floor plans, room images and pictures are PNG or
+// process that loads it 40 MiB and 0.06 s; floor plans, room images and pictures are PNG or
 // PGM almost always, so commands that touch only those never load it.
 //
 // Decoding follows cv::imread(..., cv::IMREAD_UNCHANGED) exactly, so that the switch changes

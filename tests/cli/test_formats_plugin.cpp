@@ -45,7 +45,7 @@ TEST(FormatsPlugin, PngAndPgmMapsNeedNoPlugin) {
 }
 
 // What issue 18 measured: GDAL and imgcodecs, with the ~110 libraries they pull in, cost every
-// process ~45 MiB and ~0.07 s before main. The dynamic loader's own log says what was loaded.
+// process 40 MiB and 0.06 s before main. The dynamic loader's own log says what was loaded.
 TEST(FormatsPlugin, MapCommandsLoadNeitherGdalNorImgcodecs) {
   test::TempDir tmp;
   ::setenv("LD_DEBUG", "files", 1);
