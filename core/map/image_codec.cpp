@@ -10,6 +10,9 @@
 #include <cstring>
 #include <vector>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include "core/common/error.hpp"
 #include "core/map/image_file.hpp"
 
@@ -352,6 +355,24 @@ cv::Mat decode_pnm(std::string_view bytes, const std::string& what) {
     }
   }
   return image;
+}
+
+cv::Mat with_imread_flags(const cv::Mat& image, int flags) {
+  if (flags == cv::IMREAD_UNCHANGED) return image;
+  cv::Mat eight_bit = image;
+  if ((flags & cv::IMREAD_ANYDEPTH) == 0 && image.depth() == CV_16U)
+    image.convertTo(eight_bit, CV_8U, 1.0 / 256.0);
+  const int channels = eight_bit.channels();
+  cv::Mat out = eight_bit;
+  if ((flags & cv::IMREAD_COLOR) != 0) {
+    if (channels == 1) cv::cvtColor(eight_bit, out, cv::COLOR_GRAY2BGR);
+    if (channels == 4) cv::cvtColor(eight_bit, out, cv::COLOR_BGRA2BGR);
+  } else if (channels == 3) {
+    cv::cvtColor(eight_bit, out, cv::COLOR_BGR2GRAY);
+  } else if (channels == 4) {
+    cv::cvtColor(eight_bit, out, cv::COLOR_BGRA2GRAY);
+  }
+  return out;
 }
 
 std::string encode_png_bytes(const cv::Mat& image, PngCompression compression) {

@@ -29,6 +29,12 @@ enum class ImageFormat { kPng, kPnm, kOther };
 [[nodiscard]] cv::Mat decode_png(std::string_view bytes, const std::string& what);
 [[nodiscard]] cv::Mat decode_pnm(std::string_view bytes, const std::string& what);
 
+// An image decoded as it is (IMREAD_UNCHANGED) in the form cv::imread(file, flags) gives: 8-bit
+// BGR for IMREAD_COLOR, 8-bit grey for IMREAD_GRAYSCALE (16-bit samples scaled to 8 bits unless
+// IMREAD_ANYDEPTH is set). Close to cv::imread's pixels, not always equal: its grey comes from
+// libpng's weights and its 8 bits are the high byte, these are cv::cvtColor's and rounded.
+[[nodiscard]] cv::Mat with_imread_flags(const cv::Mat& image, int flags);
+
 // How a PNG is compressed. The defaults are zlib's; `fast` is what cv::imencode(".png") does
 // without parameters (level 1, the Sub filter, the RLE strategy).
 struct PngCompression {

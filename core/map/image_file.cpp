@@ -8,10 +8,9 @@
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
-#include "core/common/error.hpp"
 #include "core/common/atomic_write.hpp"
+#include "core/common/error.hpp"
 #include "core/formats/formats_plugin.hpp"
 #include "core/map/image_codec.hpp"
 
@@ -122,24 +121,6 @@ std::string refusal(const std::string& what_is_too_large, const ImageSizeLimit& 
          "the limits), so the file is refused: scale the image down and its resolution up";
 }
 
-// What cv::imread(file, flags) makes of the image decoded as it is (IMREAD_UNCHANGED).
-cv::Mat with_flags(const cv::Mat& image, int flags) {
-  if (flags == cv::IMREAD_UNCHANGED) return image;
-  cv::Mat eight_bit = image;
-  if ((flags & cv::IMREAD_ANYDEPTH) == 0 && image.depth() == CV_16U) image.convertTo(eight_bit, CV_8U, 1.0 / 256.0);
-  const int channels = eight_bit.channels();
-  cv::Mat out = eight_bit;
-  if ((flags & cv::IMREAD_COLOR) != 0) {
-    if (channels == 1) cv::cvtColor(eight_bit, out, cv::COLOR_GRAY2BGR);
-    if (channels == 4) cv::cvtColor(eight_bit, out, cv::COLOR_BGRA2BGR);
-  } else if (channels == 3) {
-    cv::cvtColor(eight_bit, out, cv::COLOR_BGR2GRAY);
-  } else if (channels == 4) {
-    cv::cvtColor(eight_bit, out, cv::COLOR_BGRA2GRAY);
-  }
-  return out;
-}
-
 }  // namespace
 
 std::optional<cv::Size> image_file_size(const std::filesystem::path& file) {
@@ -173,7 +154,8 @@ cv::Mat read_image_file(const std::filesystem::path& file, int flags) {
     }
   }
   const Bytes head = read_head(file, 8);
-  const ImageFormat format = sniff_image_format(std::string_view(reinterpret_cast<const char*>(head.data()), head.size()));
+  const ImageFormat format =
+      sniff_image_format(std::string_view(reinterpret_cast<const char*>(head.data()), head.size()));
   if (format != ImageFormat::kOther) {
     const std::string bytes = read_file(file);
     cv::Mat image;
@@ -182,7 +164,7 @@ cv::Mat read_image_file(const std::filesystem::path& file, int flags) {
     } catch (const Error&) {
       throw Error("cannot decode image (not a PNG, PGM or other supported format)", {name});
     }
-    return with_flags(image, flags);
+    return with_imread_flags(image, flags);
   }
   // Other formats through OpenCV's imgcodecs, in the formats plugin.
   const FormatsPlugin& plugin = require_formats_plugin("decoding an image other than PNG or PNM", {name});

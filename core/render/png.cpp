@@ -1,6 +1,6 @@
 #include "core/render/png.hpp"
 
-#include <opencv2/imgproc.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "core/common/atomic_write.hpp"
 #include "core/common/error.hpp"
@@ -27,11 +27,7 @@ cv::Mat decode_image(const std::string& bytes, const std::string& what) {
   } catch (const Error&) {
     throw Error("not a readable image", {what});
   }
-  if (image.depth() == CV_16U) image.convertTo(image, CV_8U, 1.0 / 256.0);
-  cv::Mat bgr = image;
-  if (image.channels() == 1) cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
-  if (image.channels() == 4) cv::cvtColor(image, bgr, cv::COLOR_BGRA2BGR);
-  return bgr;
+  return with_imread_flags(image, cv::IMREAD_COLOR);
 }
 
 }  // namespace floorcue
