@@ -39,6 +39,12 @@ void expect_same_pixels(const cv::Mat& ours, const cv::Mat& opencv, const std::s
   EXPECT_EQ(cv::norm(ours, opencv, cv::NORM_INF), 0.0) << what;
 }
 
+// A string literal with its NULs, whatever its length (no byte count to get wrong).
+template <size_t N>
+std::string bytes_of(const char (&literal)[N]) {
+  return std::string(literal, N - 1);
+}
+
 const int kTypes[] = {CV_8UC1, CV_8UC3, CV_8UC4, CV_16UC1, CV_16UC3, CV_16UC4};
 
 TEST(ImageCodec, WritesTheBytesOpenCvWritesAndReadsThemBack) {
@@ -117,16 +123,16 @@ TEST(ImageCodec, ReadsEveryPnmKindAsOpenCvDoes) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"plain bitmap", "P1\n# a comment\n3 2\n1 0 1\n0 1 1\n"},
       {"plain bitmap, digits unseparated", "P1\n3 2\n101\n011\n"},
-      {"binary bitmap", std::string("P4\n10 2\n\xa5\xc0\x0f\x40", 14)},
+      {"binary bitmap", bytes_of("P4\n10 2\n\xa5\xc0\x0f\x40")},
       {"plain grey", "P2\n3 2\n255\n0 128 255\n7 8 9\n"},
       {"plain grey, maxval 15", "P2 3 1 15 0 7 15\n"},
       {"plain grey, 16-bit", "P2\n2 1\n1000\n0 999\n"},
-      {"binary grey", std::string("P5\n2 2\n255\n\x00\x10\x80\xff", 15)},
-      {"binary grey, maxval 100", std::string("P5\n3 1\n100\n\x00\x32\x64", 14)},
-      {"binary grey, 16-bit", std::string("P5\n2 1\n65535\n\x12\x34\xff\x00", 17)},
+      {"binary grey", bytes_of("P5\n2 2\n255\n\x00\x10\x80\xff")},
+      {"binary grey, maxval 100", bytes_of("P5\n3 1\n100\n\x00\x32\x64")},
+      {"binary grey, 16-bit", bytes_of("P5\n2 1\n65535\n\x12\x34\xff\x00")},
       {"plain colour", "P3\n2 1\n255\n255 0 0 0 0 255\n"},
-      {"binary colour", std::string("P6\n1 2\n255\n\x01\x02\x03\x04\x05\x06", 17)},
-      {"binary colour, 16-bit", std::string("P6\n1 1\n4095\n\x0f\xff\x00\x01\x08\x00", 18)},
+      {"binary colour", bytes_of("P6\n1 2\n255\n\x01\x02\x03\x04\x05\x06")},
+      {"binary colour, 16-bit", bytes_of("P6\n1 1\n4095\n\x0f\xff\x00\x01\x08\x00")},
   };
   for (const auto& [name, bytes] : cases) expect_same_pixels(decode_pnm(bytes, name), cv_decode(bytes), name);
 }
