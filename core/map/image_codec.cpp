@@ -290,6 +290,17 @@ cv::Mat decode_pnm(std::string_view bytes, const std::string& what) {
   check_size(width, height, what);
   if (binary) in.end_of_header();
   const bool sixteen_bit = maxval > 255;
+  // The file must hold the pixels its header claims before they are allocated: a header of a
+  // few bytes can claim gigabytes. Binary samples take 1 or 2 bytes (PBM: 1 bit), plain ones at
+  // least a digit (PBM) or a digit and a separator.
+  const uint64_t all_samples = width * height * static_cast<uint64_t>(channels);
+  const uint64_t least_bytes = bitmap && binary ? (width + 7) / 8 * height
+                               : binary         ? all_samples * (sixteen_bit ? 2 : 1)
+                               : bitmap         ? all_samples
+                                                : 2 * all_samples - 1;
+  if (in.rest().size() < least_bytes) {
+    throw Error("not a readable PNM image: the file ends early (truncated)", {what});
+  }
   cv::Mat image(static_cast<int>(height), static_cast<int>(width),
                 CV_MAKETYPE(sixteen_bit ? CV_16U : CV_8U, channels));
   const auto truncated = [&] {

@@ -168,6 +168,9 @@ TEST(ImageCodec, RefusesEveryTruncationAndCorruptionWithAnError) {
   }
   // A header that claims more pixels than are ever decoded is refused before any allocation.
   EXPECT_THROW((void)decode_pnm("P5\n2000000 2000000\n255\n", "huge"), Error);
+  // Within the size limit, but the file holds one byte of 5.4 GB: refused as truncated (the
+  // pixels are allocated only when the file can hold them).
+  EXPECT_THROW((void)decode_pnm("P6\n30000 30000\n65535\n\x01", "claims much"), Error);
   EXPECT_THROW((void)decode_pnm("P5\n0 3\n255\n", "empty"), Error);
   EXPECT_THROW((void)decode_pnm("P2\n2 1\n0\n0 0\n", "maxval 0"), Error);
 }
