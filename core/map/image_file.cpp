@@ -121,14 +121,19 @@ std::string refusal(const std::string& what_is_too_large, const ImageSizeLimit& 
          "the limits), so the file is refused: scale the image down and its resolution up";
 }
 
-}  // namespace
+constexpr size_t kHeadBytes = size_t{1} << 20;  // JPEG metadata can precede its frame
 
-std::optional<cv::Size> image_file_size(const std::filesystem::path& file) {
-  const Bytes head = read_head(file, size_t{1} << 20);  // JPEG metadata can precede its frame
+std::optional<cv::Size> size_from_head(const Bytes& head) {
   for (const auto parse : {png_size, pnm_size, bmp_size, jpeg_size}) {
     if (const auto size = parse(head)) return size;
   }
   return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<cv::Size> image_file_size(const std::filesystem::path& file) {
+  return size_from_head(read_head(file, kHeadBytes));
 }
 
 ImageSizeLimit opencv_image_size_limit() {
@@ -143,7 +148,9 @@ cv::Mat read_image_file(const std::filesystem::path& file, int flags) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) throw Error("image not found", {name});
   const ImageSizeLimit limit = opencv_image_size_limit();
-  if (const auto size = image_file_size(file)) {
+  // One read of the head for both the size check and the format.
+  const Bytes head = read_head(file, kHeadBytes);
+  if (const auto size = size_from_head(head)) {
     const auto w = static_cast<uint64_t>(size->width);
     const auto h = static_cast<uint64_t>(size->height);
     if (w > limit.width_px || h > limit.height_px || w * h > limit.pixels) {
@@ -153,7 +160,6 @@ cv::Mat read_image_file(const std::filesystem::path& file, int flags) {
                   {name});
     }
   }
-  const Bytes head = read_head(file, 8);
   const ImageFormat format =
       sniff_image_format(std::string_view(reinterpret_cast<const char*>(head.data()), head.size()));
   if (format != ImageFormat::kOther) {
