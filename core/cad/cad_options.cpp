@@ -7,7 +7,7 @@ namespace floorcue {
 
 namespace {
 
-constexpr const char* kPointer = "/metadata/cad_source/options";
+constexpr const char* kOptionsPointer = "/metadata/cad_source/options";
 
 template <typename T>
 void read_into(const nlohmann::ordered_json& j, const char* key, T& out, const std::string& file) {
@@ -16,7 +16,7 @@ void read_into(const nlohmann::ordered_json& j, const char* key, T& out, const s
     out = j.at(key).get<T>();
   } catch (const nlohmann::json::exception&) {
     throw Error(std::string("unexpected value for import option '") + key + "': " + j.at(key).dump(),
-                {file, 0, 0, json_pointer_append(kPointer, key)});
+                {file, 0, 0, json_pointer_append(kOptionsPointer, key)});
   }
 }
 
@@ -44,7 +44,8 @@ nlohmann::ordered_json to_json(const CadImportOptions& o) {
 
 CadImportOptions cad_options_from_json(const nlohmann::ordered_json& j, CadImportOptions base,
                                        const std::string& file) {
-  if (!j.is_object()) throw Error("the recorded import options are not an object", {file, 0, 0, kPointer});
+  if (!j.is_object())
+    throw Error("the recorded import options are not an object", {file, 0, 0, kOptionsPointer});
   read_into(j, "resolution", base.resolution_m_per_px, file);
   std::string units = to_string(base.units);
   read_into(j, "units", units, file);
@@ -57,7 +58,8 @@ CadImportOptions cad_options_from_json(const nlohmann::ordered_json& j, CadImpor
   if (j.contains("block_classes")) {
     const auto& classes = j.at("block_classes");
     if (!classes.is_object()) {
-      throw Error("block_classes must be an object", {file, 0, 0, json_pointer_append(kPointer, "block_classes")});
+      throw Error("block_classes must be an object",
+                  {file, 0, 0, json_pointer_append(kOptionsPointer, "block_classes")});
     }
     base.block_classes = parse_block_classes(classes.dump(), file);
   }

@@ -6,6 +6,7 @@
 #include <set>
 #include <tuple>
 
+#include "core/cad/cad_import_steps.hpp"
 #include "core/cad/cad_options.hpp"
 #include "core/common/error.hpp"
 #include "core/map/region_raster.hpp"
@@ -14,7 +15,7 @@ namespace floorcue {
 
 namespace {
 
-constexpr const char* kRule = "CAD";
+using cad_steps::kRule;
 constexpr double kRectTolerance_m = 1e-6;
 
 bool same_rect(const Rect& a, const Rect& b) {

@@ -5,12 +5,13 @@
 #include <cmath>
 #include <map>
 
+#include "core/cad/cad_import_steps.hpp"
 
 namespace floorcue {
 
 namespace {
 
-constexpr const char* kRule = "CAD";
+using cad_steps::kRule;
 
 // The segment value at `p`, or the nearest one within `reach_px` cells (Chebyshev rings).
 int segment_at(const cv::Mat& segments, const OccupancyGrid& grid, const Point2& p, int reach_px) {

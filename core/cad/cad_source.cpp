@@ -12,7 +12,7 @@ namespace floorcue {
 
 namespace {
 
-constexpr const char* kPointer = "/metadata/cad_source";
+constexpr const char* kSourcePointer = "/metadata/cad_source";
 
 const nlohmann::ordered_json& member(const nlohmann::ordered_json& j, const char* key, const std::string& where,
                                      const std::string& file) {
@@ -73,7 +73,7 @@ nlohmann::ordered_json to_json(const CadSourceRecord& r) {
 }
 
 CadSourceRecord cad_source_from_json(const nlohmann::ordered_json& j, const std::string& file) {
-  const std::string p = kPointer;
+  const std::string p = kSourcePointer;
   if (!j.is_object()) throw Error("the drawing record is not an object", {file, 0, 0, p});
   CadSourceRecord r;
   r.path = get<std::string>(j, "path", p, file);

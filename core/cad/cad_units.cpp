@@ -77,17 +77,20 @@ std::optional<CadUnits> units_from_insunits(int code) {
 }
 
 ResolvedUnits resolve_units(std::optional<int> insunits, CadUnits requested, const std::string& file) {
-  const std::optional<CadUnits> drawing = insunits ? units_from_insunits(*insunits) : std::nullopt;
+  // kAuto: the drawing names no unit floorcue takes. (Not an optional: GCC 12 takes its value
+  // for uninitialized here when the file is compiled in a unity batch.)
+  const CadUnits drawing =
+      insunits ? units_from_insunits(*insunits).value_or(CadUnits::kAuto) : CadUnits::kAuto;
   if (requested != CadUnits::kAuto) {
     ResolvedUnits r{requested, "--units", ""};
-    if (drawing && *drawing != requested) {
+    if (drawing != CadUnits::kAuto && drawing != requested) {
       r.source = "$INSUNITS overridden by --units";
-      r.warning = std::string("the drawing says its unit is ") + to_string(*drawing) + " ($INSUNITS " +
+      r.warning = std::string("the drawing says its unit is ") + to_string(drawing) + " ($INSUNITS " +
                   std::to_string(*insunits) + "); using " + to_string(requested) + " as asked";
     }
     return r;
   }
-  if (drawing) return {*drawing, "$INSUNITS", ""};
+  if (drawing != CadUnits::kAuto) return {drawing, "$INSUNITS", ""};
   const std::string why = !insunits ? "it has no $INSUNITS"
                           : *insunits == 0
                               ? "its $INSUNITS is 0 (unitless)"

@@ -10,6 +10,13 @@
 
 namespace floorcue {
 
+// Assigns j[key] to `out` when `j` has that key; an absent key keeps `out` (its default). For
+// documents a schema has checked already, so the type is right.
+template <typename T, typename Json>
+void read_if_present(const Json& j, const char* key, T& out) {
+  if (const auto it = j.find(key); it != j.end()) out = it->template get<T>();
+}
+
 // Deepest nesting of arrays and objects parse_json accepts (the formats need fewer than 10).
 inline constexpr int kMaxJsonDepth = 256;
 

@@ -9,6 +9,8 @@ namespace floorcue::lint_rules_detail {
 // Where a finding about room `room_index` of the level points, and how messages name it.
 [[nodiscard]] FindingPlace room_place(const LevelContext& level, size_t room_index);
 [[nodiscard]] std::string room_label(const Room& room);
+// A length as messages write it: "1.25 m".
+[[nodiscard]] std::string metres(double v);
 
 // Whether the robot can drive from each room to another one (FC307, FC310), on a mask of
 // the cells where it fits (split into 8-connected areas): kNotChecked for rooms without a

@@ -7,13 +7,13 @@
 
 namespace floorcue::lint_rules_detail {
 
-namespace {
-
 std::string metres(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f m", v);
   return buf;
 }
+
+namespace {
 
 std::string rect_text(const Rect& r) {
   char buf[96];

@@ -19,12 +19,6 @@ struct Obstacle {
   Rect painted;  // normalized, grown by the margin
 };
 
-std::string metres(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f m", v);
-  return buf;
-}
-
 std::string who(const Object& o) { return "object " + std::to_string(o.id) + " (" + o.class_name + ")"; }
 
 bool usable(const Rect& r) {

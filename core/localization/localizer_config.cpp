@@ -11,12 +11,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-// Assigns j[key] to `out` when present (the schema has checked the type).
-template <typename T>
-void read(const Json& j, const char* key, T& out) {
-  if (const auto it = j.find(key); it != j.end()) out = it->template get<T>();
-}
-
 const Json& section(const Json& j, const char* key) {
   static const Json kEmpty = Json::object();
   const auto it = j.find(key);
@@ -58,29 +52,29 @@ void read_motion(const Json& m, MotionSection& out, std::string_view text, const
 }
 
 void read_lidar(const Json& l, LidarSection& out) {
-  read(l, "sigma_obs_m", out.beam_end.sigma_obs_m);
-  read(l, "r_max_m", out.beam_end.r_max_m);
+  read_if_present(l, "sigma_obs_m", out.beam_end.sigma_obs_m);
+  read_if_present(l, "r_max_m", out.beam_end.r_max_m);
   if (const auto it = l.find("obstacles"); it != l.end()) {
     out.beam_end.obstacles =
         it->get<std::string>() == "occupied" ? EdtObstacles::kOccupied : EdtObstacles::kBoundary;
   }
-  read(l, "obstacle_margin_m", out.obstacle_margin_m);
-  read(l, "max_beams", out.max_beams);
-  read(l, "mask_dynamic", out.mask_dynamic);
-  read(l, "mask_max_age_s", out.mask_max_age_s);
+  read_if_present(l, "obstacle_margin_m", out.obstacle_margin_m);
+  read_if_present(l, "max_beams", out.max_beams);
+  read_if_present(l, "mask_dynamic", out.mask_dynamic);
+  read_if_present(l, "mask_max_age_s", out.mask_max_age_s);
 }
 
 void read_semantic(const Json& s, SemanticSection& out) {
-  read(s, "not_visible_distance", out.model.not_visible_distance);
-  read(s, "default_confidence_threshold", out.detections.default_confidence_threshold);
+  read_if_present(s, "not_visible_distance", out.model.not_visible_distance);
+  read_if_present(s, "default_confidence_threshold", out.detections.default_confidence_threshold);
   if (const auto it = s.find("confidence_thresholds"); it != s.end()) {
     for (const auto& [name, tau] : it->items())
       out.detections.confidence_thresholds[name] = tau.get<double>();
   }
-  read(s, "visibility_bins", out.visibility_bins);
-  read(s, "rays_per_bin", out.rays_per_bin);
-  read(s, "outlier_probability", out.model.outlier_probability);
-  read(s, "gate_on_motion", out.gate_on_motion);
+  read_if_present(s, "visibility_bins", out.visibility_bins);
+  read_if_present(s, "rays_per_bin", out.rays_per_bin);
+  read_if_present(s, "outlier_probability", out.model.outlier_probability);
+  read_if_present(s, "gate_on_motion", out.gate_on_motion);
 }
 
 void read_recovery(const Json& r, RecoverySection& out) {
@@ -90,10 +84,10 @@ void read_recovery(const Json& r, RecoverySection& out) {
                : mode == "fixed" ? RecoveryMode::kFixed
                                  : RecoveryMode::kAugmented;
   }
-  read(r, "fraction", out.fraction);
-  read(r, "alpha_slow", out.alpha_slow);
-  read(r, "alpha_fast", out.alpha_fast);
-  read(r, "max_fraction", out.max_fraction);
+  read_if_present(r, "fraction", out.fraction);
+  read_if_present(r, "alpha_slow", out.alpha_slow);
+  read_if_present(r, "alpha_fast", out.alpha_fast);
+  read_if_present(r, "max_fraction", out.max_fraction);
 }
 
 Json triple(double a, double b, double c) { return Json::array({a, b, c}); }
@@ -161,12 +155,12 @@ LocalizerConfig parse_localizer_config(std::string_view text, const std::string&
   require_schema(j, "localizer-config.schema.json", file, text);
   LocalizerConfig c;
   if (const auto it = j.find("method"); it != j.end()) c.method = method_from_string(it->get<std::string>());
-  read(j, "particles", c.particles);
-  read(j, "seed", c.seed);
-  read(j, "threads", c.threads);
+  read_if_present(j, "particles", c.particles);
+  read_if_present(j, "seed", c.seed);
+  read_if_present(j, "threads", c.threads);
   read_motion(section(j, "motion"), c.motion, text, file);
-  read(section(j, "update"), "min_distance_m", c.update.min_distance_m);
-  read(section(j, "update"), "min_rotation_rad", c.update.min_rotation_rad);
+  read_if_present(section(j, "update"), "min_distance_m", c.update.min_distance_m);
+  read_if_present(section(j, "update"), "min_rotation_rad", c.update.min_rotation_rad);
   read_lidar(section(j, "lidar"), c.lidar);
   read_semantic(section(j, "semantic"), c.semantic);
   if (c.semantic.visibility_bins * c.semantic.rays_per_bin > 128) {
@@ -175,23 +169,23 @@ LocalizerConfig parse_localizer_config(std::string_view text, const std::string&
                     std::to_string(c.semantic.visibility_bins * c.semantic.rays_per_bin),
                 {file, JsonLineIndex(text).line_of(pointer), 0, pointer});
   }
-  read(section(j, "resampling"), "min_effective_fraction", c.resampling.min_effective_fraction);
+  read_if_present(section(j, "resampling"), "min_effective_fraction", c.resampling.min_effective_fraction);
   const Json& kld = section(section(j, "resampling"), "kld");
-  read(kld, "enabled", c.resampling.kld.enabled);
-  read(kld, "epsilon", c.resampling.kld.epsilon);
-  read(kld, "z", c.resampling.kld.z);
-  read(kld, "bin_xy_m", c.resampling.kld.bin_xy_m);
-  read(kld, "bin_yaw_rad", c.resampling.kld.bin_yaw_rad);
-  read(kld, "min_particles", c.resampling.kld.min_particles);
+  read_if_present(kld, "enabled", c.resampling.kld.enabled);
+  read_if_present(kld, "epsilon", c.resampling.kld.epsilon);
+  read_if_present(kld, "z", c.resampling.kld.z);
+  read_if_present(kld, "bin_xy_m", c.resampling.kld.bin_xy_m);
+  read_if_present(kld, "bin_yaw_rad", c.resampling.kld.bin_yaw_rad);
+  read_if_present(kld, "min_particles", c.resampling.kld.min_particles);
   read_recovery(section(j, "recovery"), c.recovery);
   const Json& rooms = section(j, "rooms");
-  read(rooms, "frames", c.rooms.frames);
-  read(rooms, "max_wait_s", c.rooms.max_wait_s);
-  read(rooms, "min_probability", c.rooms.min_probability);
-  read(rooms, "uniform_fraction", c.rooms.uniform_fraction);
-  read(section(j, "estimate"), "converged_xy_std_m", c.estimate.converged_xy_std_m);
-  read(section(j, "estimate"), "converged_yaw_std_rad", c.estimate.converged_yaw_std_rad);
-  read(j, "free_space_only", c.free_space_only);
+  read_if_present(rooms, "frames", c.rooms.frames);
+  read_if_present(rooms, "max_wait_s", c.rooms.max_wait_s);
+  read_if_present(rooms, "min_probability", c.rooms.min_probability);
+  read_if_present(rooms, "uniform_fraction", c.rooms.uniform_fraction);
+  read_if_present(section(j, "estimate"), "converged_xy_std_m", c.estimate.converged_xy_std_m);
+  read_if_present(section(j, "estimate"), "converged_yaw_std_rad", c.estimate.converged_yaw_std_rad);
+  read_if_present(j, "free_space_only", c.free_space_only);
   if (const auto it = j.find("initial_pose"); it != j.end()) {
     const Json& p = (*it)["pose"];
     InitialPose init;

@@ -17,11 +17,6 @@ namespace {
 using Json = nlohmann::ordered_json;
 constexpr const char* kRigFormat = "floorcue-sensor-rig";
 
-template <typename T>
-void read(const Json& j, const char* key, T& out) {
-  if (const auto it = j.find(key); it != j.end()) out = it->template get<T>();
-}
-
 Pose2 pose_of(const Json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
 
 }  // namespace
@@ -85,14 +80,14 @@ SensorRig parse_sensor_rig(std::string_view text, const std::string& file) {
     throw Error(message, {file, lines.line_of(pointer), 0, pointer});
   };
   SensorRig rig;
-  read(j, "robot", rig.robot);
-  read(j, "radius_m", rig.radius_m);
-  read(j, "speed_mps", rig.speed_mps);
-  read(j, "turn_rate_rad_s", rig.turn_rate_rad_s);
+  read_if_present(j, "robot", rig.robot);
+  read_if_present(j, "radius_m", rig.radius_m);
+  read_if_present(j, "speed_mps", rig.speed_mps);
+  read_if_present(j, "turn_rate_rad_s", rig.turn_rate_rad_s);
   if (const auto it = j.find("rates_hz"); it != j.end()) {
-    read(*it, "odometry", rig.odometry_hz);
-    read(*it, "lidar", rig.lidar_hz);
-    read(*it, "camera", rig.camera_hz);
+    read_if_present(*it, "odometry", rig.odometry_hz);
+    read_if_present(*it, "lidar", rig.lidar_hz);
+    read_if_present(*it, "camera", rig.camera_hz);
   }
   std::set<std::string> ids;
   const Json& lidars = j.at("lidars");
@@ -118,36 +113,36 @@ SensorRig parse_sensor_rig(std::string_view text, const std::string& file) {
     rig.cameras.push_back(info);
   }
   if (const auto it = j.find("odometry_noise"); it != j.end()) {
-    read(*it, "translation_noise", rig.odometry.translation_noise);
-    read(*it, "rotation_noise", rig.odometry.rotation_noise);
-    read(*it, "scale_bias_sigma", rig.odometry.scale_bias_sigma);
-    read(*it, "yaw_drift_rad_per_m", rig.odometry.yaw_drift_rad_per_m);
-    read(*it, "scale_ou_sigma", rig.odometry.scale_ou_sigma);
-    read(*it, "scale_ou_length_m", rig.odometry.scale_ou_length_m);
-    read(*it, "slip_ou_sigma", rig.odometry.slip_ou_sigma);
-    read(*it, "slip_ou_length_m", rig.odometry.slip_ou_length_m);
-    read(*it, "heading_ou_sigma_rad_per_m", rig.odometry.heading_ou_sigma_rad_per_m);
-    read(*it, "heading_ou_length_m", rig.odometry.heading_ou_length_m);
-    read(*it, "rotation_ou_sigma", rig.odometry.rotation_ou_sigma);
-    read(*it, "rotation_ou_length_rad", rig.odometry.rotation_ou_length_rad);
+    read_if_present(*it, "translation_noise", rig.odometry.translation_noise);
+    read_if_present(*it, "rotation_noise", rig.odometry.rotation_noise);
+    read_if_present(*it, "scale_bias_sigma", rig.odometry.scale_bias_sigma);
+    read_if_present(*it, "yaw_drift_rad_per_m", rig.odometry.yaw_drift_rad_per_m);
+    read_if_present(*it, "scale_ou_sigma", rig.odometry.scale_ou_sigma);
+    read_if_present(*it, "scale_ou_length_m", rig.odometry.scale_ou_length_m);
+    read_if_present(*it, "slip_ou_sigma", rig.odometry.slip_ou_sigma);
+    read_if_present(*it, "slip_ou_length_m", rig.odometry.slip_ou_length_m);
+    read_if_present(*it, "heading_ou_sigma_rad_per_m", rig.odometry.heading_ou_sigma_rad_per_m);
+    read_if_present(*it, "heading_ou_length_m", rig.odometry.heading_ou_length_m);
+    read_if_present(*it, "rotation_ou_sigma", rig.odometry.rotation_ou_sigma);
+    read_if_present(*it, "rotation_ou_length_rad", rig.odometry.rotation_ou_length_rad);
   }
   if (const auto it = j.find("lidar_noise"); it != j.end()) {
-    read(*it, "range_sigma_m", rig.lidar_noise.range_sigma_m);
-    read(*it, "dropout_probability", rig.lidar_noise.dropout_probability);
-    read(*it, "spurious_probability", rig.lidar_noise.spurious_probability);
-    read(*it, "resolution_m", rig.lidar_noise.resolution_m);
+    read_if_present(*it, "range_sigma_m", rig.lidar_noise.range_sigma_m);
+    read_if_present(*it, "dropout_probability", rig.lidar_noise.dropout_probability);
+    read_if_present(*it, "spurious_probability", rig.lidar_noise.spurious_probability);
+    read_if_present(*it, "resolution_m", rig.lidar_noise.resolution_m);
   }
   if (const auto it = j.find("detector"); it != j.end()) {
     DetectorModel& d = rig.detector;
-    read(*it, "max_range_m", d.max_range_m);
-    read(*it, "detection_probability", d.detection_probability);
-    read(*it, "min_visible_fraction", d.min_visible_fraction);
-    read(*it, "confidence_mean", d.confidence_mean);
-    read(*it, "confidence_sigma", d.confidence_sigma);
-    read(*it, "false_positives_per_image", d.false_positives_per_image);
-    read(*it, "false_positive_confidence_mean", d.false_positive_confidence_mean);
-    read(*it, "confusion_probability", d.confusion_probability);
-    read(*it, "bbox_sigma_px", d.bbox_sigma_px);
+    read_if_present(*it, "max_range_m", d.max_range_m);
+    read_if_present(*it, "detection_probability", d.detection_probability);
+    read_if_present(*it, "min_visible_fraction", d.min_visible_fraction);
+    read_if_present(*it, "confidence_mean", d.confidence_mean);
+    read_if_present(*it, "confidence_sigma", d.confidence_sigma);
+    read_if_present(*it, "false_positives_per_image", d.false_positives_per_image);
+    read_if_present(*it, "false_positive_confidence_mean", d.false_positive_confidence_mean);
+    read_if_present(*it, "confusion_probability", d.confusion_probability);
+    read_if_present(*it, "bbox_sigma_px", d.bbox_sigma_px);
   }
   return rig;
 }

@@ -142,11 +142,6 @@ std::vector<Point2> placement_cells(const Level& level, const OccupancyGrid& g, 
   return out;
 }
 
-template <typename T>
-void read(const Json& j, const char* key, T& out) {
-  if (const auto it = j.find(key); it != j.end()) out = it->template get<T>();
-}
-
 LidarProfile profile_from_string(const std::string& s) {
   if (s == "legs") return LidarProfile::kLegs;
   if (s == "flush") return LidarProfile::kFlush;
@@ -276,18 +271,18 @@ WorldConfig parse_world_config(std::string_view text, const std::string& file) {
   const Json j = parse_json(text, file);
   require_schema(j, "sim-world.schema.json", file, text);
   WorldConfig c;
-  read(j, "furniture_shift_sigma_m", c.furniture_shift_sigma_m);
-  read(j, "wall_slide_sigma_m", c.wall_slide_sigma_m);
-  read(j, "max_shift_m", c.max_shift_m);
-  read(j, "size_error_sigma", c.size_error_sigma);
-  read(j, "max_size_error", c.max_size_error);
-  read(j, "missing_fraction", c.missing_fraction);
-  read(j, "unmapped_fraction", c.unmapped_fraction);
-  read(j, "closed_door_fraction", c.closed_door_fraction);
-  read(j, "clutter_per_100m2", c.clutter_per_100m2);
-  read(j, "people", c.people);
-  read(j, "person_radius_m", c.person_radius_m);
-  read(j, "person_speed_mps", c.person_speed_mps);
+  read_if_present(j, "furniture_shift_sigma_m", c.furniture_shift_sigma_m);
+  read_if_present(j, "wall_slide_sigma_m", c.wall_slide_sigma_m);
+  read_if_present(j, "max_shift_m", c.max_shift_m);
+  read_if_present(j, "size_error_sigma", c.size_error_sigma);
+  read_if_present(j, "max_size_error", c.max_size_error);
+  read_if_present(j, "missing_fraction", c.missing_fraction);
+  read_if_present(j, "unmapped_fraction", c.unmapped_fraction);
+  read_if_present(j, "closed_door_fraction", c.closed_door_fraction);
+  read_if_present(j, "clutter_per_100m2", c.clutter_per_100m2);
+  read_if_present(j, "people", c.people);
+  read_if_present(j, "person_radius_m", c.person_radius_m);
+  read_if_present(j, "person_speed_mps", c.person_speed_mps);
   if (const auto it = j.find("lidar_profiles"); it != j.end()) {
     for (const auto& [name, p] : it->items()) c.profiles[name] = profile_from_string(p.get<std::string>());
   }

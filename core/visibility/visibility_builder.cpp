@@ -7,6 +7,7 @@
 #include <mutex>
 #include <thread>
 
+#include "core/common/little_endian.hpp"
 #include "core/visibility/ray_reach.hpp"
 
 namespace floorcue {
@@ -45,14 +46,6 @@ struct Context {
   int mask_bytes = 0;
 };
 
-void store_le(std::vector<uint8_t>& out, uint64_t v, int bytes) {
-  for (int i = 0; i < bytes; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
-}
-uint64_t load_le(const uint8_t* p, int bytes) {
-  uint64_t v = 0;
-  for (int i = 0; i < bytes; ++i) v |= static_cast<uint64_t>(p[i]) << (8 * i);
-  return v;
-}
 
 size_t record_length(const uint8_t* record, const Context& cx) {
   return static_cast<size_t>(cx.present_bytes) +

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/common/error.hpp"
+#include "core/common/little_endian.hpp"
 #include "core/visibility/visibility_map.hpp"
 
 namespace floorcue {
@@ -13,12 +14,6 @@ namespace floorcue {
 namespace {
 
 [[noreturn]] void corrupt(const std::string& what) { throw Error("corrupt: " + what); }
-
-uint64_t load_le(const uint8_t* p, int bytes) {
-  uint64_t v = 0;
-  for (int i = 0; i < bytes; ++i) v |= static_cast<uint64_t>(p[i]) << (8 * i);
-  return v;
-}
 
 void check_slots(const ClassSlots& s) {
   if (s.slots() > ClassSlots::kMaxSlots) corrupt("more than 63 modelled classes");

@@ -1,9 +1,13 @@
 #pragma once
 
 #include <filesystem>
+#include <numbers>
 #include <string>
 
 namespace floorcue::test {
+
+// One pi for every test file (a unity batch holds several of them: docs/build-times.md).
+inline constexpr double kPi = std::numbers::pi;
 
 // Paths set at build time (STYLE.md rule 11), never the working directory.
 [[nodiscard]] std::filesystem::path source_dir();

@@ -29,4 +29,10 @@ const std::filesystem::path& cad_drawings_dir() {
 
 std::filesystem::path cad_test_data(const std::string& name) { return test_data_dir() / "cad" / name; }
 
+CellState state_at(const OccupancyGrid& g, double x_m, double y_m) {
+  const Eigen::Vector2i c = g.world_to_cell({x_m, y_m});
+  EXPECT_TRUE(g.contains(c.x(), c.y())) << x_m << ", " << y_m;
+  return g.state(c.x(), c.y());
+}
+
 }  // namespace floorcue::test

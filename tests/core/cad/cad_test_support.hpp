@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/cad/cad_reader.hpp"
+#include "core/map/occupancy_grid.hpp"
 
 namespace floorcue::test {
 
@@ -17,6 +18,9 @@ namespace floorcue::test {
 [[nodiscard]] const std::filesystem::path& cad_drawings_dir();
 
 [[nodiscard]] std::filesystem::path cad_test_data(const std::string& name);  // tests/data/cad/<name>
+
+// The state of the cell of `g` at map point (x, y); a point outside the grid fails the test.
+[[nodiscard]] CellState state_at(const OccupancyGrid& g, double x_m, double y_m);
 
 }  // namespace floorcue::test
 

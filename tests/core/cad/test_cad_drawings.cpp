@@ -30,12 +30,6 @@ const CadImportResult& office(const std::string& file) {
   return it->second;
 }
 
-CellState at(const OccupancyGrid& g, double x, double y) {
-  const Eigen::Vector2i c = g.world_to_cell({x, y});
-  EXPECT_TRUE(g.contains(c.x(), c.y())) << x << ", " << y;
-  return g.state(c.x(), c.y());
-}
-
 void expect_rect(const Rect& r, double x0, double y0, double x1, double y1) {
   EXPECT_NEAR(r.x_min_m, x0, 1e-6);
   EXPECT_NEAR(r.y_min_m, y0, 1e-6);
@@ -61,35 +55,35 @@ TEST(CadDrawings, OfficeWallsWithWidthsAreOccupiedInsideFreeOutsideUnknown) {
   FLOORCUE_REQUIRE_EZDXF_DRAWINGS();
   const OccupancyGrid& g = office("office_mm.dxf").map.levels.at(0).floor_plan.grid;
   // Exterior LWPOLYLINE, width 0.2 around y = 0: cells centred at y -0.05 and 0.05.
-  EXPECT_EQ(at(g, 5.0, 0.05), CellState::kOccupied);
-  EXPECT_EQ(at(g, 5.0, -0.05), CellState::kOccupied);
-  EXPECT_EQ(at(g, 5.0, 0.15), CellState::kFree);
-  EXPECT_EQ(at(g, 5.0, -0.15), CellState::kUnknown);
-  EXPECT_EQ(at(g, 0.05, 3.0), CellState::kOccupied);
-  EXPECT_EQ(at(g, -0.05, -0.05), CellState::kOccupied);  // the round join at the corner
+  EXPECT_EQ(test::state_at(g, 5.0, 0.05), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 5.0, -0.05), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 5.0, 0.15), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 5.0, -0.15), CellState::kUnknown);
+  EXPECT_EQ(test::state_at(g, 0.05, 3.0), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, -0.05, -0.05), CellState::kOccupied);  // the round join at the corner
   // The entrance opening x 1.0..1.9: free, also in the wall's rows; the wall ends beside it.
-  EXPECT_EQ(at(g, 1.45, 0.05), CellState::kFree);
-  EXPECT_EQ(at(g, 1.45, -0.05), CellState::kFree);
-  EXPECT_EQ(at(g, 1.45, -0.15), CellState::kUnknown);
-  EXPECT_EQ(at(g, 0.95, 0.05), CellState::kOccupied);
-  EXPECT_EQ(at(g, 1.95, 0.05), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 1.45, 0.05), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 1.45, -0.05), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 1.45, -0.15), CellState::kUnknown);
+  EXPECT_EQ(test::state_at(g, 0.95, 0.05), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 1.95, 0.05), CellState::kOccupied);
   // Hairline LINE at x 4.05 (the middle of column 4.0..4.1), open at y 2.0..2.9.
-  EXPECT_EQ(at(g, 4.05, 1.0), CellState::kOccupied);
-  EXPECT_EQ(at(g, 3.95, 1.0), CellState::kFree);
-  EXPECT_EQ(at(g, 4.15, 1.0), CellState::kFree);
-  EXPECT_EQ(at(g, 4.05, 1.95), CellState::kOccupied);
-  EXPECT_EQ(at(g, 4.05, 2.05), CellState::kFree);
-  EXPECT_EQ(at(g, 4.05, 2.85), CellState::kFree);
-  EXPECT_EQ(at(g, 4.05, 2.95), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 4.05, 1.0), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 3.95, 1.0), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 4.15, 1.0), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 4.05, 1.95), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 4.05, 2.05), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 4.05, 2.85), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 4.05, 2.95), CellState::kOccupied);
   // Interior LWPOLYLINE width 0.2 at y 3.0, open at x 6.0..6.9.
-  EXPECT_EQ(at(g, 8.0, 2.95), CellState::kOccupied);
-  EXPECT_EQ(at(g, 8.0, 3.05), CellState::kOccupied);
-  EXPECT_EQ(at(g, 8.0, 2.85), CellState::kFree);
-  EXPECT_EQ(at(g, 8.0, 3.15), CellState::kFree);
-  EXPECT_EQ(at(g, 5.95, 3.05), CellState::kOccupied);
-  EXPECT_EQ(at(g, 6.05, 3.05), CellState::kFree);
-  EXPECT_EQ(at(g, 6.85, 3.05), CellState::kFree);
-  EXPECT_EQ(at(g, 6.95, 3.05), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 8.0, 2.95), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 8.0, 3.05), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 8.0, 2.85), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 8.0, 3.15), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 5.95, 3.05), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 6.05, 3.05), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 6.85, 3.05), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 6.95, 3.05), CellState::kOccupied);
 }
 
 TEST(CadDrawings, OfficeArcsBulgesAndHatchesAreRasterizedByTheRules) {
@@ -97,25 +91,26 @@ TEST(CadDrawings, OfficeArcsBulgesAndHatchesAreRasterizedByTheRules) {
   const OccupancyGrid& g = office("office_mm.dxf").map.levels.at(0).floor_plan.grid;
   // ARC centre (8, 1.5), r 0.55, upper half: its top (8.0, 2.05) crosses the cells on both sides
   // of x = 8.0 in row 2.0..2.1; it starts at (8.55, 1.5) going up.
-  EXPECT_EQ(at(g, 7.95, 2.05), CellState::kOccupied);
-  EXPECT_EQ(at(g, 8.05, 2.05), CellState::kOccupied);
-  EXPECT_EQ(at(g, 8.05, 1.95), CellState::kFree);
-  EXPECT_EQ(at(g, 8.55, 1.55), CellState::kOccupied);
-  EXPECT_EQ(at(g, 8.55, 1.45), CellState::kFree);
-  EXPECT_EQ(at(g, 8.0, 1.55), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 7.95, 2.05), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 8.05, 2.05), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 8.05, 1.95), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 8.55, 1.55), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 8.55, 1.45), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 8.0, 1.55), CellState::kFree);
   // Bulge polyline (2, 5) -> (3, 5) through (2.5, 4.5), width 0.1: the centre (2.45, 4.55) is
   // 0.047 m from the arc, (2.45, 4.45) 0.052 m.
-  EXPECT_EQ(at(g, 2.45, 4.55), CellState::kOccupied);
-  EXPECT_EQ(at(g, 2.55, 4.55), CellState::kOccupied);
-  EXPECT_EQ(at(g, 2.45, 4.45), CellState::kFree);
-  EXPECT_EQ(at(g, 2.5, 4.8), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 2.45, 4.55), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 2.55, 4.55), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 2.45, 4.45), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 2.5, 4.8), CellState::kFree);
   // Hatched column x 5.0..5.4, y 1.0..1.4 on A-WALL-PATT: exactly its 4 x 4 cells.
   for (double x = 5.05; x < 5.4; x += 0.1)
-    for (double y = 1.05; y < 1.4; y += 0.1) EXPECT_EQ(at(g, x, y), CellState::kOccupied) << x << " " << y;
-  EXPECT_EQ(at(g, 4.95, 1.2), CellState::kFree);
-  EXPECT_EQ(at(g, 5.45, 1.2), CellState::kFree);
-  EXPECT_EQ(at(g, 5.2, 0.95), CellState::kFree);
-  EXPECT_EQ(at(g, 5.2, 1.45), CellState::kFree);
+    for (double y = 1.05; y < 1.4; y += 0.1)
+      EXPECT_EQ(test::state_at(g, x, y), CellState::kOccupied) << x << " " << y;
+  EXPECT_EQ(test::state_at(g, 4.95, 1.2), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 5.45, 1.2), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 5.2, 0.95), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 5.2, 1.45), CellState::kFree);
 }
 
 TEST(CadDrawings, AnnotationsOtherLayersHatchesAndBlocksAreNotWalls) {
@@ -123,13 +118,14 @@ TEST(CadDrawings, AnnotationsOtherLayersHatchesAndBlocksAreNotWalls) {
   const OccupancyGrid& g = office("office_mm.dxf").map.levels.at(0).floor_plan.grid;
   // The dimension drawn ON A-WALL along y 5.5, x 5..9.
   for (double x = 5.05; x < 9.0; x += 0.5) {
-    EXPECT_EQ(at(g, x, 5.45), CellState::kFree) << x;
-    EXPECT_EQ(at(g, x, 5.55), CellState::kFree) << x;
+    EXPECT_EQ(test::state_at(g, x, 5.45), CellState::kFree) << x;
+    EXPECT_EQ(test::state_at(g, x, 5.55), CellState::kFree) << x;
   }
-  EXPECT_EQ(at(g, 9.0, 0.5), CellState::kFree);   // floor hatch on A-FLOR-PATT
-  EXPECT_EQ(at(g, 2.25, 2.0), CellState::kFree);  // the CHAIR block's circle, r 0.25 at (2, 2)
-  EXPECT_EQ(at(g, 6.3, 0.2), CellState::kFree);   // the sink's outline
-  EXPECT_EQ(at(g, 1.0, 0.45), CellState::kFree);  // the entrance door leaf (on A-WALL via its block)
+  EXPECT_EQ(test::state_at(g, 9.0, 0.5), CellState::kFree);   // floor hatch on A-FLOR-PATT
+  EXPECT_EQ(test::state_at(g, 2.25, 2.0), CellState::kFree);  // the CHAIR block's circle, r 0.25 at (2, 2)
+  EXPECT_EQ(test::state_at(g, 6.3, 0.2), CellState::kFree);   // the sink's outline
+  // the entrance door leaf (on A-WALL via its block)
+  EXPECT_EQ(test::state_at(g, 1.0, 0.45), CellState::kFree);
 }
 
 TEST(CadDrawings, DoorObjectsSitInTheirWallOpenings) {

@@ -26,11 +26,6 @@ std::string read_error(const std::filesystem::path& path) {
   return "";
 }
 
-CellState at(const OccupancyGrid& g, double x, double y) {
-  const Eigen::Vector2i c = g.world_to_cell({x, y});
-  return g.state(c.x(), c.y());
-}
-
 TEST(CadReader, SvgPlanIsReadWithLayersWidthsAndLabels) {
   FLOORCUE_REQUIRE_CAD();
   CadImportOptions o;
@@ -40,22 +35,22 @@ TEST(CadReader, SvgPlanIsReadWithLayersWidthsAndLabels) {
   const Level& level = r.map.levels.at(0);
   const OccupancyGrid& g = level.floor_plan.grid;
   // The 0.2 m outline around y 0 (SVG y is negated) and x 6.
-  EXPECT_EQ(at(g, 2.0, 0.05), CellState::kOccupied);
-  EXPECT_EQ(at(g, 2.0, -0.05), CellState::kOccupied);
-  EXPECT_EQ(at(g, 2.0, -0.15), CellState::kFree);
-  EXPECT_EQ(at(g, 2.0, 0.15), CellState::kUnknown);
-  EXPECT_EQ(at(g, 5.95, -2.0), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 2.0, 0.05), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 2.0, -0.05), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 2.0, -0.15), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 2.0, 0.15), CellState::kUnknown);
+  EXPECT_EQ(test::state_at(g, 5.95, -2.0), CellState::kOccupied);
   // The hairline wall on the cell line x 3.0 marks the column to its right; open at y -1.5..-2.5.
-  EXPECT_EQ(at(g, 3.05, -1.0), CellState::kOccupied);
-  EXPECT_EQ(at(g, 2.95, -1.0), CellState::kFree);
-  EXPECT_EQ(at(g, 3.05, -2.0), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 3.05, -1.0), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 2.95, -1.0), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 3.05, -2.0), CellState::kFree);
   // The filled column x 4.5..4.8, y -1.8..-1.5; the furniture line on A-FURN is no wall.
-  EXPECT_EQ(at(g, 4.65, -1.65), CellState::kOccupied);
-  EXPECT_EQ(at(g, 4.85, -1.65), CellState::kFree);
-  EXPECT_EQ(at(g, 1.5, -3.0), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 4.65, -1.65), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 4.85, -1.65), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 1.5, -3.0), CellState::kFree);
   // The outline's path ends in Z, which GDAL drops from a line: closed, it keeps the outside out.
-  EXPECT_EQ(at(g, 0.0, -2.0), CellState::kOccupied);
-  EXPECT_EQ(at(g, 0.15, -2.0), CellState::kFree);
+  EXPECT_EQ(test::state_at(g, 0.0, -2.0), CellState::kOccupied);
+  EXPECT_EQ(test::state_at(g, 0.15, -2.0), CellState::kFree);
   // Two rooms: the 1.0 m opening in the wall at x 3 has no door, but is narrower than the door
   // width (1.7 m), so it separates rooms as in an image map (docs/cad-import.md, "Rooms"). The
   // left one is named from the point's text.

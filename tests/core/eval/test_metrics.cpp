@@ -5,11 +5,12 @@
 #include <numbers>
 
 #include "core/eval/metrics.hpp"
+#include "tests/support/test_support.hpp"
 
 namespace floorcue {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::kPi;
 
 // Ground truth standing still at the origin from 0 to 100 s, one record per second.
 std::vector<GroundTruthRecord> still_truth(Pose2 pose = {}) {

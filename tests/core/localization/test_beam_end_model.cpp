@@ -1,4 +1,5 @@
 #include "core/localization/beam_end_model.hpp"
+#include "tests/support/test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +8,7 @@
 namespace floorcue {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::kPi;
 
 // 40 x 40 cells of 0.05 m (2 m x 2 m, origin (0, 0)); a wall along column 30 (x in
 // [1.5, 1.55), cell centres x = 1.525).

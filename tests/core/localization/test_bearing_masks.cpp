@@ -1,4 +1,5 @@
 #include "core/localization/bearing_masks.hpp"
+#include "tests/support/test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +9,7 @@
 namespace floorcue {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::kPi;
 
 // The definition: max over set bins of cos(bin angle - bearing).
 float brute_force(const BearingMasks& m, uint64_t mask, double bearing) {

@@ -1,4 +1,5 @@
 #include "core/localization/camera_model.hpp"
+#include "tests/support/test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +8,7 @@
 namespace floorcue {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::kPi;
 
 CameraInfo camera(double yaw) { return {"c", 640, 480, 600.0, 600.0, 320.0, 240.0, {0.1, 0.0, yaw}}; }
 

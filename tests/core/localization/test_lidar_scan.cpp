@@ -1,4 +1,5 @@
 #include "core/localization/lidar_scan.hpp"
+#include "tests/support/test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +8,7 @@
 namespace floorcue {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::kPi;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 LogHeader two_lidars() {

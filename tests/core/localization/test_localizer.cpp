@@ -1,16 +1,16 @@
 #include "core/localization/localizer.hpp"
+#include "core/localization/room_classifier.hpp"
+#include "tests/core/localization/synthetic_world.hpp"
+#include "tests/support/test_support.hpp"
 
 #include <gtest/gtest.h>
 
 #include <map>
 
-#include "core/localization/room_classifier.hpp"
-#include "tests/core/localization/synthetic_world.hpp"
-
 namespace floorcue {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::kPi;
 
 struct World {
   SemanticMap map = test::make_office_map(0.1);

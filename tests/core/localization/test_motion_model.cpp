@@ -1,4 +1,5 @@
 #include "core/localization/motion_model.hpp"
+#include "tests/support/test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +9,7 @@
 namespace floorcue {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::kPi;
 
 struct Stats {
   double mean = 0.0;

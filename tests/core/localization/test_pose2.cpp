@@ -1,11 +1,12 @@
 #include "core/localization/pose2.hpp"
+#include "tests/support/test_support.hpp"
 
 #include <gtest/gtest.h>
 
 namespace floorcue {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::kPi;
 
 TEST(WrapAngle, MapsIntoMinusPiToPi) {
   EXPECT_DOUBLE_EQ(wrap_angle(0.5), 0.5);

@@ -1,5 +1,6 @@
 #include "core/localization/pose_estimate.hpp"
 #include "core/localization/random.hpp"
+#include "tests/support/test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +9,7 @@
 namespace floorcue {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::kPi;
 
 ParticleSet two(const Pose2& a, const Pose2& b, double wa = 0.5) {
   ParticleSet p;

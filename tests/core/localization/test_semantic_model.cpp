@@ -1,4 +1,5 @@
 #include "core/localization/semantic_model.hpp"
+#include "tests/support/test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +8,7 @@
 namespace floorcue {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::kPi;
 
 // A 4 x 4 grid of 1 m cells, origin (0, 0); 36 bins; three classes.
 struct Fixture {

@@ -15,7 +15,7 @@
 namespace floorcue {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::kPi;
 
 struct YouBot {
   SemanticMap map;

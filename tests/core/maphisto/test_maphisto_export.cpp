@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::TempDir;
 
-fs::path fixture() { return test::test_data_dir() / "maphisto" / "defects"; }
+fs::path defects_fixture() { return test::test_data_dir() / "maphisto" / "defects"; }
 
 cv::Mat read_grey(const fs::path& p) {
   cv::Mat m = cv::imread(p.string(), cv::IMREAD_UNCHANGED);
@@ -34,7 +34,7 @@ int count_in(const cv::Mat& m, int value, const PixelRect& px) {
 }
 
 TEST(MaphistoExport, WritesTheFilesHsmclLoads) {
-  const MaphistoImport im = import_maphisto(fixture());
+  const MaphistoImport im = import_maphisto(defects_fixture());
   TempDir out;
   const Diagnostics notes = export_maphisto(im.map, 0, out.path());
   for (const char* f : {"floor.config", "roomseg.png", "plan.png", "plan.yaml", "SemMaps/sink.png",
@@ -42,14 +42,14 @@ TEST(MaphistoExport, WritesTheFilesHsmclLoads) {
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
   }
   // The floor plan is the original file, byte for byte.
-  EXPECT_EQ(test::read_text(out / "plan.png"), test::read_text(fixture() / "plan.png"));
+  EXPECT_EQ(test::read_text(out / "plan.png"), test::read_text(defects_fixture() / "plan.png"));
   // Room 5 ("Store") has no region: the only warning.
   ASSERT_EQ(notes.size(), 1U);
   EXPECT_EQ(notes[0].room_id, 5);
 }
 
 TEST(MaphistoExport, ClassMasksAreGreyImagesWith255OnTheObjectsPixels) {
-  const MaphistoImport im = import_maphisto(fixture());
+  const MaphistoImport im = import_maphisto(defects_fixture());
   TempDir out;
   (void)export_maphisto(im.map, 0, out.path());
   const cv::Mat table = read_grey(out / "SemMaps" / "table.png");
@@ -66,7 +66,7 @@ TEST(MaphistoExport, ClassMasksAreGreyImagesWith255OnTheObjectsPixels) {
 }
 
 TEST(MaphistoExport, RoomsegHoldsIndexPlusOneOfRoomsSortedById) {
-  const MaphistoImport im = import_maphisto(fixture());
+  const MaphistoImport im = import_maphisto(defects_fixture());
   TempDir out;
   (void)export_maphisto(im.map, 0, out.path());
   const cv::Mat seg = read_grey(out / "roomseg.png");
@@ -80,7 +80,7 @@ TEST(MaphistoExport, RoomsegHoldsIndexPlusOneOfRoomsSortedById) {
 }
 
 TEST(MaphistoExport, FloorConfigListsObjectsInEveryRoomTheyOverlap) {
-  const MaphistoImport im = import_maphisto(fixture());
+  const MaphistoImport im = import_maphisto(defects_fixture());
   TempDir out;
   (void)export_maphisto(im.map, 0, out.path());
   const auto doc = nlohmann::json::parse(test::read_text(out / "floor.config"));
@@ -110,7 +110,7 @@ TEST(MaphistoExport, FloorConfigListsObjectsInEveryRoomTheyOverlap) {
 }
 
 TEST(MaphistoExport, ReimportOfTheFixtureKeepsEverythingAndOnlyTheRealDefectsRemain) {
-  const MaphistoImport first = import_maphisto(fixture());
+  const MaphistoImport first = import_maphisto(defects_fixture());
   TempDir out;
   (void)export_maphisto(first.map, 0, out.path());
   const MaphistoImport second = import_maphisto(out.path());
@@ -122,7 +122,7 @@ TEST(MaphistoExport, ReimportOfTheFixtureKeepsEverythingAndOnlyTheRealDefectsRem
 }
 
 TEST(MaphistoExport, ObjectInNoRoomGoesToTheNearestRoom) {
-  MaphistoImport im = import_maphisto(fixture());
+  MaphistoImport im = import_maphisto(defects_fixture());
   Level& l = im.map.levels[0];
   // On the wall row 29 under room 0 (columns 3..4): no roomseg pixel, nearest is value 1.
   l.objects.push_back({99, "sink", maphisto_pixels_to_world({3, 29, 4, 29}, l.floor_plan.grid)});
@@ -138,7 +138,7 @@ TEST(MaphistoExport, ObjectInNoRoomGoesToTheNearestRoom) {
 }
 
 TEST(MaphistoExport, RectanglesOffThePixelGridAreSnapped) {
-  MaphistoImport im = import_maphisto(fixture());
+  MaphistoImport im = import_maphisto(defects_fixture());
   Level& l = im.map.levels[0];
   l.objects.push_back({98, "table", {-0.46, 0.14, 0.56, 0.64}});  // 0.04 m off [5, 4, 15, 8]
   l.objects.erase(l.objects.begin());                             // table 11 had those pixels
@@ -154,7 +154,7 @@ TEST(MaphistoExport, RectanglesOffThePixelGridAreSnapped) {
 }
 
 TEST(MaphistoExport, RefusesWhatTheFormatCannotHold) {
-  const MaphistoImport im = import_maphisto(fixture());
+  const MaphistoImport im = import_maphisto(defects_fixture());
   TempDir out;
   {
     SemanticMap m = im.map;

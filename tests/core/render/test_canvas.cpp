@@ -11,7 +11,7 @@
 namespace floorcue {
 namespace {
 
-constexpr Rgb kWhite{255, 255, 255};
+constexpr Rgb kWhitePixel{255, 255, 255};
 constexpr Rgb kRed{255, 0, 0};
 
 // 4 x 3 cells at 0.5 m/px with the origin (lower-left corner of the bottom-left cell) at (-1, 2):
@@ -43,10 +43,10 @@ TEST(Canvas, DrawsEachCellAsAScaleBlockByState) {
     for (int dx = 0; dx < 2; ++dx) {
       EXPECT_EQ(canvas.pixel(3 + dx, 1 + dy), Rgb(0, 0, 0));
       EXPECT_EQ(canvas.pixel(5 + dx, 5 + dy), Rgb(200, 200, 200));
-      EXPECT_EQ(canvas.pixel(7 + dx, 3 + dy), kWhite);
+      EXPECT_EQ(canvas.pixel(7 + dx, 3 + dy), kWhitePixel);
     }
   }
-  EXPECT_EQ(canvas.pixel(1, 1), kWhite);
+  EXPECT_EQ(canvas.pixel(1, 1), kWhitePixel);
 }
 
 TEST(Canvas, FloorPlanWithoutFreeKeepsWhatIsUnderFreeCells) {
@@ -80,12 +80,12 @@ TEST(Canvas, FillRectCoversThePixelsWhoseCentresItContains) {
   Canvas canvas(OccupancyGrid(10, 10, 1.0, {0.0, 0.0}), 1);
   canvas.fill_rect({1.4, 4.0, 3.6, 6.49}, with_alpha(kRed));  // x: centres 1.5, 2.5, 3.5
   for (int x = 0; x < 6; ++x) {
-    EXPECT_EQ(canvas.pixel(x, 5), (x >= 1 && x <= 3) ? kRed : kWhite) << "x = " << x;
+    EXPECT_EQ(canvas.pixel(x, 5), (x >= 1 && x <= 3) ? kRed : kWhitePixel) << "x = " << x;
   }
   // y from 4.0 to 6.49: pixel rows 4 (centre y 5.5) and 5 (4.5); row 3 (centre 6.5) is out.
-  EXPECT_EQ(canvas.pixel(2, 3), kWhite);
+  EXPECT_EQ(canvas.pixel(2, 3), kWhitePixel);
   EXPECT_EQ(canvas.pixel(2, 4), kRed);
-  EXPECT_EQ(canvas.pixel(2, 6), kWhite);
+  EXPECT_EQ(canvas.pixel(2, 6), kWhitePixel);
 }
 
 TEST(Canvas, InvertedRectIsDrawnNormalized) {
@@ -98,16 +98,16 @@ TEST(Canvas, OutlineRectIsACrispBandInsideTheRect) {
   Canvas canvas(OccupancyGrid(10, 10, 1.0, {0.0, 0.0}), 2);
   canvas.outline_rect({1.0, 1.0, 4.0, 4.0}, with_alpha(kRed), 1);
   // x from 1 to 4 m -> pixels 2..7; y from 4 m (row 6 -> pixel 12) down to 1 m (pixel 18): 12..17.
-  EXPECT_EQ(canvas.pixel(4, 12), kRed);    // top band
-  EXPECT_EQ(canvas.pixel(4, 17), kRed);    // bottom band
-  EXPECT_EQ(canvas.pixel(2, 14), kRed);    // left band
-  EXPECT_EQ(canvas.pixel(7, 14), kRed);    // right band
-  EXPECT_EQ(canvas.pixel(4, 14), kWhite);  // inside
-  EXPECT_EQ(canvas.pixel(3, 13), kWhite);  // one pixel wide
-  EXPECT_EQ(canvas.pixel(1, 14), kWhite);  // outside
-  EXPECT_EQ(canvas.pixel(8, 14), kWhite);
-  EXPECT_EQ(canvas.pixel(4, 11), kWhite);
-  EXPECT_EQ(canvas.pixel(4, 18), kWhite);
+  EXPECT_EQ(canvas.pixel(4, 12), kRed);         // top band
+  EXPECT_EQ(canvas.pixel(4, 17), kRed);         // bottom band
+  EXPECT_EQ(canvas.pixel(2, 14), kRed);         // left band
+  EXPECT_EQ(canvas.pixel(7, 14), kRed);         // right band
+  EXPECT_EQ(canvas.pixel(4, 14), kWhitePixel);  // inside
+  EXPECT_EQ(canvas.pixel(3, 13), kWhitePixel);  // one pixel wide
+  EXPECT_EQ(canvas.pixel(1, 14), kWhitePixel);  // outside
+  EXPECT_EQ(canvas.pixel(8, 14), kWhitePixel);
+  EXPECT_EQ(canvas.pixel(4, 11), kWhitePixel);
+  EXPECT_EQ(canvas.pixel(4, 18), kWhitePixel);
 }
 
 // Property: fill_polygon paints exactly the pixels whose centres geometry.hpp's contains() puts
@@ -141,7 +141,7 @@ TEST(Canvas, OverlayCellsBlendsEachCellOverItsBlock) {
   cells.at<cv::Vec4b>(1, 2) = {0, 0, 255, 255};  // RGBA: opaque blue
   canvas.overlay_cells(cells);
   EXPECT_EQ(canvas.pixel(5, 3), Rgb(0, 0, 255));
-  EXPECT_EQ(canvas.pixel(3, 3), kWhite);
+  EXPECT_EQ(canvas.pixel(3, 3), kWhitePixel);
   EXPECT_THROW(canvas.overlay_cells(cv::Mat(3, 4, CV_8UC3)), Error);
 }
 
@@ -152,14 +152,14 @@ TEST(Canvas, LinesAndArrowsPaintAlongTheirPath) {
   const Rgb shaft = canvas.pixel(8, 9);
   EXPECT_EQ(shaft.r, 255);
   EXPECT_LT(shaft.g, 40);
-  EXPECT_EQ(canvas.pixel(8, 7), kWhite);
-  EXPECT_EQ(canvas.pixel(8, 3), kWhite);
+  EXPECT_EQ(canvas.pixel(8, 7), kWhitePixel);
+  EXPECT_EQ(canvas.pixel(8, 3), kWhitePixel);
   // The head spans x 12..18 with a half-width of 0.45 * 6 = 2.7 px at its base: at x = 13.5 it
   // is 2.25 px wide each side, so row 8 (1 px off the axis) is inside, row 5 is not.
   const Rgb head = canvas.pixel(13, 8);
   EXPECT_GT(head.r, 200);
   EXPECT_LT(head.g, 128);
-  EXPECT_EQ(canvas.pixel(13, 5), kWhite);
+  EXPECT_EQ(canvas.pixel(13, 5), kWhitePixel);
 }
 
 TEST(Canvas, NonFiniteOrHugeCoordinatesDrawNothingAndDoNotCrash) {
@@ -172,10 +172,10 @@ TEST(Canvas, NonFiniteOrHugeCoordinatesDrawNothingAndDoNotCrash) {
   canvas.circle({nan, 1.0}, 3.0, with_alpha(kRed));
   canvas.text({inf, 1.0}, "x", {});
   for (int y = 0; y < 10; ++y)
-    for (int x = 0; x < 10; ++x) ASSERT_EQ(canvas.pixel(x, y), kWhite);
+    for (int x = 0; x < 10; ++x) ASSERT_EQ(canvas.pixel(x, y), kWhitePixel);
   canvas.fill_rect({-1e300, -1e300, 1e300, 1e300}, with_alpha(kRed));  // clamped: fills all
   EXPECT_EQ(canvas.pixel(5, 5), kRed);
-  canvas.line({-1e300, 5.0}, {1e300, 5.0}, with_alpha(kWhite), 3);
+  canvas.line({-1e300, 5.0}, {1e300, 5.0}, with_alpha(kWhitePixel), 3);
 }
 
 TEST(Canvas, TextStaysInsideItsMeasuredBox) {

@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 using testing::WriteFault;
 using testing::WriteFaultPlan;
 
-const std::string kOld = "the old file, which must survive\n";
+const std::string kOldContents = "the old file, which must survive\n";
 
 // Runs `write` in a child process with `plan` armed; true when the child died of SIGKILL.
 bool killed_in_child(const WriteFaultPlan& plan, const std::function<void()>& write) {
@@ -57,12 +57,12 @@ void stream_out(const fs::path& target, bool gzip, size_t buffer_bytes, const st
 TEST(WriteFileAtomicCrash, KillAtAnyByteBeforeRenameKeepsOldFile) {
   test::TempDir dir;
   const fs::path target = dir / "map.floorcue.json";
-  test::write_text(target, kOld);
+  test::write_text(target, kOldContents);
   const std::string content = test::sample_content(120, 11);
   for (size_t k = 0; k <= content.size(); ++k) {
     ASSERT_TRUE(killed_in_child({WriteFault::kKillAtByte, k}, [&] { write_file_atomic(target, content); }))
         << k;
-    ASSERT_EQ(test::read_text(target), kOld) << "killed at byte " << k;
+    ASSERT_EQ(test::read_text(target), kOldContents) << "killed at byte " << k;
     remove_leftovers(target);
   }
 }
@@ -70,7 +70,7 @@ TEST(WriteFileAtomicCrash, KillAtAnyByteBeforeRenameKeepsOldFile) {
 TEST(WriteFileAtomicCrash, KillRightAfterRenameLeavesNewFileComplete) {
   test::TempDir dir;
   const fs::path target = dir / "map.floorcue.json";
-  test::write_text(target, kOld);
+  test::write_text(target, kOldContents);
   const std::string content = test::sample_content(5000, 12);
   ASSERT_TRUE(
       killed_in_child({WriteFault::kKillAfterRename, 0}, [&] { write_file_atomic(target, content); }));
@@ -87,12 +87,12 @@ TEST(AtomicStreamCrash, KillAtAnyByteBeforeRenameKeepsOldFile) {
     stream_out(reference, gzip, 32, content);
     const size_t size = fs::file_size(reference);
     const fs::path target = dir / (gzip ? "log.jsonl.gz" : "log.jsonl");
-    test::write_text(target, kOld);
+    test::write_text(target, kOldContents);
     for (size_t k = 0; k <= size; ++k) {
       ASSERT_TRUE(
           killed_in_child({WriteFault::kKillAtByte, k}, [&] { stream_out(target, gzip, 32, content); }))
           << "gzip " << gzip << " byte " << k;
-      ASSERT_EQ(test::read_text(target), kOld)
+      ASSERT_EQ(test::read_text(target), kOldContents)
           << "gzip " << gzip << " killed at byte " << k << " of " << size;
       remove_leftovers(target);
     }
@@ -104,7 +104,7 @@ TEST(AtomicStreamCrash, KillRightAfterRenameLeavesNewFileComplete) {
   for (const bool gzip : {false, true}) {
     test::TempDir dir;
     const fs::path target = dir / (gzip ? "log.jsonl.gz" : "log.jsonl");
-    test::write_text(target, kOld);
+    test::write_text(target, kOldContents);
     ASSERT_TRUE(
         killed_in_child({WriteFault::kKillAfterRename, 0}, [&] { stream_out(target, gzip, 1024, content); }));
     EXPECT_EQ(test::read_maybe_gzip(target), content) << "gzip " << gzip;

@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 using testing::ScopedWriteFault;
 using testing::WriteFault;
 
-const std::string kOld = "the old file, which must survive\n";
+const std::string kOldText = "the old file, which must survive\n";
 
 // Writes once to learn the size, then again over an old file with a fault half-way through.
 void expect_mid_write_failure_keeps_old_file(const fs::path& target,
@@ -32,7 +32,7 @@ void expect_mid_write_failure_keeps_old_file(const fs::path& target,
   write(reference);
   const size_t size = fs::file_size(reference);
   ASSERT_GT(size, 2U);
-  test::write_text(target, kOld);
+  test::write_text(target, kOldText);
   bool threw = false;
   {
     ScopedWriteFault fault({WriteFault::kFailAtByte, size / 2});
@@ -45,7 +45,7 @@ void expect_mid_write_failure_keeps_old_file(const fs::path& target,
     }
   }
   EXPECT_TRUE(threw);
-  EXPECT_EQ(test::read_text(target), kOld);
+  EXPECT_EQ(test::read_text(target), kOldText);
   EXPECT_EQ(test::other_files(target.parent_path(), target.filename().string()), std::vector<std::string>{});
 }
 
