@@ -353,13 +353,15 @@ SimulationSummary simulate(const SemanticMap& world_map, const SimulationConfig&
       const Pose2 inc = between(last_truth, pose);
       const double dist = std::hypot(inc.x_m, inc.y_m);
       const double turn = std::abs(inc.yaw_rad);
-      const double gain = 1.0 + scale_bias + scale_ou.advance(dist, odom_rng) +
-                          odom_rng.normal(0.0, rig.odometry.translation_noise);
+      // One draw a statement, so that the order is not the compiler's (world.cpp, shifted).
+      const double scale_drift = scale_ou.advance(dist, odom_rng);
+      const double gain =
+          1.0 + scale_bias + scale_drift + odom_rng.normal(0.0, rig.odometry.translation_noise);
       // Slip is sideways to the direction of travel, in the robot frame.
       const double slip = slip_ou.advance(dist, odom_rng) * dist;
       const double dir = dist > 0.0 ? std::atan2(inc.y_m, inc.x_m) : 0.0;
-      const double rot_gain =
-          1.0 + rotation_ou.advance(turn, odom_rng) + odom_rng.normal(0.0, rig.odometry.rotation_noise);
+      const double rotation_drift = rotation_ou.advance(turn, odom_rng);
+      const double rot_gain = 1.0 + rotation_drift + odom_rng.normal(0.0, rig.odometry.rotation_noise);
       const Pose2 noisy{inc.x_m * gain - slip * std::sin(dir), inc.y_m * gain + slip * std::cos(dir),
                         inc.yaw_rad * rot_gain + (yaw_drift + heading_ou.advance(dist, odom_rng)) * dist};
       odom = compose(odom, noisy);

@@ -114,7 +114,11 @@ Rect perturb(const Rect& mapped, LidarProfile profile, const WorldConfig& c, Rng
       w = mapped.width_m();
     }
   } else {
-    shift = Point2(rng.normal(0.0, c.furniture_shift_sigma_m), rng.normal(0.0, c.furniture_shift_sigma_m));
+    // One draw a statement: the order of a call's arguments is the compiler's (GCC took the
+    // second first), and a seed must give the same world with every compiler.
+    const double dy = rng.normal(0.0, c.furniture_shift_sigma_m);
+    const double dx = rng.normal(0.0, c.furniture_shift_sigma_m);
+    shift = Point2(dx, dy);
     if (shift.norm() > c.max_shift_m) shift *= c.max_shift_m / shift.norm();
   }
   // Grown (or shrunk) about the centre, then shifted; exactly the mapped rectangle when both are 0.
