@@ -67,10 +67,10 @@ TEST(Legend, PaintsSwatchesInRowsInsideABorderedBox) {
   Canvas canvas = blank(200, 100);
   draw_legend(canvas, {5, 5}, legend, style);
   // Row k's swatch: x from 5 + 8 = 13, y from 5 + 8 + 20 k + (20 - 14) / 2 = 16 + 20 k, 14 px.
-  EXPECT_EQ(canvas.pixel(20, 23), Rgb(255, 0, 0));
-  EXPECT_EQ(canvas.pixel(20, 43), Rgb(0, 0, 255));
-  EXPECT_EQ(canvas.pixel(13, 43), Rgb(0, 255, 0));     // opaque outline of the second
-  EXPECT_EQ(canvas.pixel(5, 5), Rgb(128, 128, 128));   // border
+  EXPECT_EQ(canvas.pixel(20, 23), (Rgb{255, 0, 0}));
+  EXPECT_EQ(canvas.pixel(20, 43), (Rgb{0, 0, 255}));
+  EXPECT_EQ(canvas.pixel(13, 43), (Rgb{0, 255, 0}));     // opaque outline of the second
+  EXPECT_EQ(canvas.pixel(5, 5), (Rgb{128, 128, 128}));   // border
   EXPECT_EQ(canvas.pixel(5 + size.width, 5), kWhite);  // just outside
   const Legend with_heading{{{"Rooms", legend.sections[0].entries}}};
   EXPECT_EQ(legend_size(with_heading, style).height, size.height + 20);

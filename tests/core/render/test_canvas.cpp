@@ -41,8 +41,8 @@ TEST(Canvas, DrawsEachCellAsAScaleBlockByState) {
   // Cell (u, v) covers pixels [1 + 2u, 3 + 2u) x [1 + 2v, 3 + 2v).
   for (int dy = 0; dy < 2; ++dy) {
     for (int dx = 0; dx < 2; ++dx) {
-      EXPECT_EQ(canvas.pixel(3 + dx, 1 + dy), Rgb(0, 0, 0));
-      EXPECT_EQ(canvas.pixel(5 + dx, 5 + dy), Rgb(200, 200, 200));
+      EXPECT_EQ(canvas.pixel(3 + dx, 1 + dy), (Rgb{0, 0, 0}));
+      EXPECT_EQ(canvas.pixel(5 + dx, 5 + dy), (Rgb{200, 200, 200}));
       EXPECT_EQ(canvas.pixel(7 + dx, 3 + dy), kWhitePixel);
     }
   }
@@ -55,7 +55,7 @@ TEST(Canvas, FloorPlanWithoutFreeKeepsWhatIsUnderFreeCells) {
   Canvas canvas(g, 1);
   canvas.fill_rect_px({0, 0, 4, 3}, with_alpha(kRed));
   canvas.draw_floor_plan(g, {.paint_free = false});
-  EXPECT_EQ(canvas.pixel(0, 0), Rgb(0, 0, 0));
+  EXPECT_EQ(canvas.pixel(0, 0), (Rgb{0, 0, 0}));
   EXPECT_EQ(canvas.pixel(1, 0), kRed);
 }
 
@@ -66,9 +66,9 @@ TEST(Canvas, FloorPlanOfAnotherSizeIsAnError) {
 
 TEST(Canvas, BlendUsesTheDocumentedIntegerFormula) {
   // (255 * 128 + 0 * 127 + 127) / 255 = 128; (0 * 128 + 255 * 127 + 127) / 255 = 127.
-  EXPECT_EQ(blend_over({255, 0, 0, 128}, {0, 0, 255}), Rgb(128, 0, 127));
-  EXPECT_EQ(blend_over({10, 20, 30, 255}, {200, 200, 200}), Rgb(10, 20, 30));
-  EXPECT_EQ(blend_over({10, 20, 30, 0}, {200, 201, 202}), Rgb(200, 201, 202));
+  EXPECT_EQ(blend_over({255, 0, 0, 128}, {0, 0, 255}), (Rgb{128, 0, 127}));
+  EXPECT_EQ(blend_over({10, 20, 30, 255}, {200, 200, 200}), (Rgb{10, 20, 30}));
+  EXPECT_EQ(blend_over({10, 20, 30, 0}, {200, 201, 202}), (Rgb{200, 201, 202}));
   EXPECT_EQ(alpha_from_opacity(0.3), 77);  // 76.5 rounds up
   EXPECT_EQ(alpha_from_opacity(2.0), 255);
   EXPECT_EQ(alpha_from_opacity(-1.0), 0);
@@ -132,7 +132,7 @@ TEST(Canvas, FillPolygonAgreesWithContainsAtPixelCentres) {
 TEST(Canvas, TranslucentFillBlendsOverWhatIsThere) {
   Canvas canvas(OccupancyGrid(4, 4, 1.0, {0.0, 0.0}), 1);
   canvas.fill_polygon({{0.0, 0.0}, {4.0, 0.0}, {4.0, 4.0}, {0.0, 4.0}}, {255, 0, 0, 128});
-  EXPECT_EQ(canvas.pixel(1, 1), Rgb(255, 127, 127));  // (0 * 128 + 255 * 127 + 127) / 255 = 127
+  EXPECT_EQ(canvas.pixel(1, 1), (Rgb{255, 127, 127}));  // (0 * 128 + 255 * 127 + 127) / 255 = 127
 }
 
 TEST(Canvas, OverlayCellsBlendsEachCellOverItsBlock) {
@@ -140,7 +140,7 @@ TEST(Canvas, OverlayCellsBlendsEachCellOverItsBlock) {
   cv::Mat cells(3, 4, CV_8UC4, cv::Scalar(0, 0, 0, 0));
   cells.at<cv::Vec4b>(1, 2) = {0, 0, 255, 255};  // RGBA: opaque blue
   canvas.overlay_cells(cells);
-  EXPECT_EQ(canvas.pixel(5, 3), Rgb(0, 0, 255));
+  EXPECT_EQ(canvas.pixel(5, 3), (Rgb{0, 0, 255}));
   EXPECT_EQ(canvas.pixel(3, 3), kWhitePixel);
   EXPECT_THROW(canvas.overlay_cells(cv::Mat(3, 4, CV_8UC3)), Error);
 }

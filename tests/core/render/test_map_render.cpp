@@ -48,26 +48,26 @@ TEST(RenderMap, PaintsHandComputedColoursAtHandComputedPixels) {
   const cv::Mat image = render_map(map, map.levels[0], bare());
   ASSERT_EQ(image.cols, 8 * 2 + 20);
   ASSERT_EQ(image.rows, 6 * 2 + 20);
-  EXPECT_EQ(at(image, 2, 2), Rgb(255, 255, 255));  // margin
-  EXPECT_EQ(at(image, 9, 9), Rgb(128, 128, 128));  // frame around the map
-  EXPECT_EQ(at(image, 10, 10), Rgb(0, 0, 0));      // wall, cell (0, 0)
-  EXPECT_EQ(at(image, 25, 19), Rgb(0, 0, 0));      // wall, cell (7, 4)
+  EXPECT_EQ(at(image, 2, 2), (Rgb{255, 255, 255}));  // margin
+  EXPECT_EQ(at(image, 9, 9), (Rgb{128, 128, 128}));  // frame around the map
+  EXPECT_EQ(at(image, 10, 10), (Rgb{0, 0, 0}));      // wall, cell (0, 0)
+  EXPECT_EQ(at(image, 25, 19), (Rgb{0, 0, 0}));      // wall, cell (7, 4)
   // Room A (office: palette 0 = (66, 146, 198)) at alpha round(0.3 * 255) = 77 over white, cell
   // (1, 1): r = (66 * 77 + 255 * 178 + 127) / 255 = 198, g = 222, b = 238.
-  EXPECT_EQ(at(image, 12, 12), Rgb(198, 222, 238));
+  EXPECT_EQ(at(image, 12, 12), (Rgb{198, 222, 238}));
   // Room B (kitchen: palette 2 = (65, 171, 93)), cell (4, 1): (198, 230, 206).
-  EXPECT_EQ(at(image, 18, 12), Rgb(198, 230, 206));
+  EXPECT_EQ(at(image, 18, 12), (Rgb{198, 230, 206}));
   // Cell (6, 4) is unknown: grey, even though room B's polygon covers it.
-  EXPECT_EQ(at(image, 22, 18), Rgb(200, 200, 200));
+  EXPECT_EQ(at(image, 22, 18), (Rgb{200, 200, 200}));
   // The sink, cells (5..6, 2..3) = pixels x 20..23, y 14..17: a 1 px outline in its colour
   // (31, 119, 180), inside it the colour at alpha round(0.35 * 255) = 89 over room B's tint:
   // r = (31 * 89 + 198 * 166 + 127) / 255 = 140, g = (119 * 89 + 230 * 166 + 127) / 255 = 191,
   // b = (180 * 89 + 206 * 166 + 127) / 255 = 197.
-  EXPECT_EQ(at(image, 20, 14), Rgb(31, 119, 180));
-  EXPECT_EQ(at(image, 23, 17), Rgb(31, 119, 180));
-  EXPECT_EQ(at(image, 21, 15), Rgb(140, 191, 197));
-  EXPECT_EQ(at(image, 22, 16), Rgb(140, 191, 197));
-  EXPECT_EQ(at(image, 19, 15), Rgb(198, 230, 206));  // just left of the sink: room B again
+  EXPECT_EQ(at(image, 20, 14), (Rgb{31, 119, 180}));
+  EXPECT_EQ(at(image, 23, 17), (Rgb{31, 119, 180}));
+  EXPECT_EQ(at(image, 21, 15), (Rgb{140, 191, 197}));
+  EXPECT_EQ(at(image, 22, 16), (Rgb{140, 191, 197}));
+  EXPECT_EQ(at(image, 19, 15), (Rgb{198, 230, 206}));  // just left of the sink: room B again
 }
 
 TEST(RenderMap, LidarObstaclesGetAThickOutlineAndALegendNote) {
@@ -75,10 +75,10 @@ TEST(RenderMap, LidarObstaclesGetAThickOutlineAndALegendNote) {
   map.classes[0].lidar_obstacle = true;
   const cv::Mat image = render_map(map, map.levels[0], bare());
   // The sink's 4 x 4 pixels (x 20..23, y 14..17) with a 3 px outline: no blended inside left.
-  EXPECT_EQ(at(image, 20, 14), Rgb(31, 119, 180));
-  EXPECT_EQ(at(image, 21, 15), Rgb(31, 119, 180));  // (140, 191, 197) with a 1 px outline
-  EXPECT_EQ(at(image, 22, 16), Rgb(31, 119, 180));
-  EXPECT_EQ(at(image, 19, 15), Rgb(198, 230, 206));  // outside: unchanged
+  EXPECT_EQ(at(image, 20, 14), (Rgb{31, 119, 180}));
+  EXPECT_EQ(at(image, 21, 15), (Rgb{31, 119, 180}));  // (140, 191, 197) with a 1 px outline
+  EXPECT_EQ(at(image, 22, 16), (Rgb{31, 119, 180}));
+  EXPECT_EQ(at(image, 19, 15), (Rgb{198, 230, 206}));  // outside: unchanged
   const Legend legend = map_legend(map, map.levels[0]);
   ASSERT_EQ(legend.sections.back().title, "Objects");
   EXPECT_EQ(legend.sections.back().entries.at(0).label, "sink (1, LiDAR obstacle: thick outline)");
@@ -94,8 +94,8 @@ TEST(RenderMap, ScaleBarIsTheRoundLengthAtTheMapsPixelsPerMetre) {
   cv::Mat image = render_map(map, map.levels[0], o);
   // The bar's rows: below the map (y 10..21), 10 px padding, 5 px ticks, then 5 bar rows: 37..41.
   EXPECT_EQ(longest_black_run(image, 39), 40);
-  EXPECT_EQ(at(image, 10, 39), Rgb(0, 0, 0));
-  EXPECT_EQ(at(image, 49, 39), Rgb(0, 0, 0));
+  EXPECT_EQ(at(image, 10, 39), (Rgb{0, 0, 0}));
+  EXPECT_EQ(at(image, 49, 39), (Rgb{0, 0, 0}));
   // Scale 5: 10 px/m, up to 40 px: 2 m = 20 px (5 m = 50 px is too long).
   o.scale = 5;
   image = render_map(map, map.levels[0], o);
@@ -141,8 +141,8 @@ TEST(RenderMap, LegendAndTitleWidenTheCanvasButKeepTheMapPixels) {
   const cv::Mat full = render_map(map, map.levels[0], o);
   EXPECT_EQ(full.cols, canvas.width_px());
   // The floor plan lands at the map area: a wall there, a room tint one cell in.
-  EXPECT_EQ(at(full, area.x, area.y), Rgb(0, 0, 0));
-  EXPECT_EQ(at(full, area.x + 2, area.y + 2), Rgb(198, 222, 238));
+  EXPECT_EQ(at(full, area.x, area.y), (Rgb{0, 0, 0}));
+  EXPECT_EQ(at(full, area.x + 2, area.y + 2), (Rgb{198, 222, 238}));
 }
 
 TEST(RenderMap, DefaultTitleNamesMapAndLevel) {
