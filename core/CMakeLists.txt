@@ -79,7 +79,25 @@ message(STATUS "floorcue ${PROJECT_VERSION}, commit ${FLOORCUE_GIT_COMMIT}")
 set(FLOORCUE_VERSION_CPP "${CMAKE_CURRENT_BINARY_DIR}/build_version.cpp")
 configure_file(common/build_version.cpp.in "${FLOORCUE_VERSION_CPP}" @ONLY)
 
-add_library(floorcue_core STATIC ${FLOORCUE_CORE_SOURCES} "${FLOORCUE_SCHEMA_CPP}" "${FLOORCUE_VERSION_CPP}")
+# The particle filter's and the visibility builder's inner loops gain about 2x from -O3 over
+# RelWithDebInfo's -O2 (beam-end update 3.1 -> 1.5 ms, tests/benchmarks/localizer_benchmark).
+# They are an object library of their own, not per-file options, so that they are compiled in
+# unity batches too (CMake leaves files with options of their own out of those). Sanitizer
+# builds keep their flags.
+set(FLOORCUE_HOT_SOURCES ${FLOORCUE_CORE_SOURCES})
+list(FILTER FLOORCUE_HOT_SOURCES INCLUDE REGEX "/core/(localization|visibility)/")
+list(FILTER FLOORCUE_CORE_SOURCES EXCLUDE REGEX "/core/(localization|visibility)/")
+add_library(floorcue_core_hot OBJECT ${FLOORCUE_HOT_SOURCES})
+target_include_directories(floorcue_core_hot PRIVATE "${PROJECT_SOURCE_DIR}")
+target_link_libraries(floorcue_core_hot PRIVATE Eigen3::Eigen OpenCV::minimal nlohmann_json::nlohmann_json
+                                                ZLIB::ZLIB)
+if(NOT FLOORCUE_SANITIZE)
+  target_compile_options(floorcue_core_hot PRIVATE "$<$<CONFIG:RelWithDebInfo,Release>:-O3>")
+endif()
+floorcue_set_warnings(floorcue_core_hot)
+
+add_library(floorcue_core STATIC ${FLOORCUE_CORE_SOURCES} $<TARGET_OBJECTS:floorcue_core_hot>
+                                 "${FLOORCUE_SCHEMA_CPP}" "${FLOORCUE_VERSION_CPP}")
 add_library(floorcue::core ALIAS floorcue_core)
 # Includes are by path from the source root ("core/map/semantic_map.hpp"); an installed tree
 # has the same paths under include/floorcue (cmake/FloorcueInstall.cmake).
@@ -137,18 +155,6 @@ set_source_files_properties(rosbag/bag_reader.cpp PROPERTIES COMPILE_DEFINITIONS
   "$<$<BOOL:${FLOORCUE_ROS1_BAG}>:FLOORCUE_HAVE_ROS1_BAG=1>;$<$<BOOL:${FLOORCUE_ROS2_BAG}>:FLOORCUE_HAVE_ROS2_BAG=1>")
 floorcue_set_warnings(floorcue_core)
 
-# The particle filter's and the visibility builder's inner loops gain about 2x from -O3 over
-# RelWithDebInfo's -O2 (beam-end update 3.1 -> 1.5 ms, tests/benchmarks/localizer_benchmark).
-# Sanitizer builds keep their flags.
-if(NOT FLOORCUE_SANITIZE AND NOT FLOORCUE_FUZZ)
-  set(FLOORCUE_HOT_SOURCES ${FLOORCUE_CORE_SOURCES})
-  list(FILTER FLOORCUE_HOT_SOURCES INCLUDE REGEX "/core/(localization|visibility)/")
-  set_source_files_properties(${FLOORCUE_HOT_SOURCES} PROPERTIES
-                              COMPILE_OPTIONS "$<$<CONFIG:RelWithDebInfo,Release>:-O3>")
-endif()
-
 # Installed with its public headers and a CMake package config (cmake/FloorcueInstall.cmake).
-if(NOT FLOORCUE_FUZZ)
-  include(FloorcueInstall)
-  floorcue_install_core()
-endif()
+include(FloorcueInstall)
+floorcue_install_core()

@@ -2,9 +2,9 @@
 #
 # - Fuzzing build (-DFLOORCUE_FUZZ=ON, clang): each target is linked with libFuzzer's main;
 #   tests/fuzz/run runs them.
-# - Every other build: each target is linked with replay_main.cpp instead, and the ctest test
-#   fuzz_replay.<name> runs it on regressions/<name>/ (every crash the fuzzer found, kept after
-#   its fix) under the same compiler and sanitizers as the rest.
+# - Every other build: each target is linked with replay_main.cpp instead.
+# In both, the ctest test fuzz_replay.<name> runs it on regressions/<name>/ (every crash the
+# fuzzer found, kept after its fix) under the same compiler and sanitizers as the rest.
 file(GLOB FLOORCUE_FUZZ_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp")
 add_library(floorcue_fuzz_support STATIC support.cpp maphisto_fixture.cpp)
 target_link_libraries(floorcue_fuzz_support PUBLIC floorcue_core OpenCV::imgcodecs)
@@ -16,21 +16,21 @@ if(NOT FLOORCUE_FUZZ)
 endif()
 foreach(source ${FLOORCUE_FUZZ_SOURCES})
   get_filename_component(name "${source}" NAME_WE)
+  add_executable(${name} "${source}")
   if(FLOORCUE_FUZZ)
-    add_executable(${name} "${source}")
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   else()
-    add_executable(${name} "${source}")
     target_link_libraries(${name} PRIVATE floorcue_fuzz_replay)
-    # A test only for a target with regression inputs (a replay of nothing would test nothing);
-    # the others are still built, so they compile with every compiler and sanitizer.
-    file(GLOB inputs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}/*")
-    if(inputs)
-      string(REGEX REPLACE "^fuzz_" "" short "${name}")
-      add_test(NAME fuzz_replay.${short} COMMAND ${name} "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}")
-      set_tests_properties(fuzz_replay.${short} PROPERTIES TIMEOUT 300)
-    endif()
   endif()
   target_link_libraries(${name} PRIVATE floorcue_fuzz_support)
   floorcue_set_warnings(${name})
+  # A test only for a target with regression inputs (a replay of nothing would test nothing);
+  # the others are still built, so they compile with every compiler and sanitizer. Both mains,
+  # libFuzzer's and replay_main.cpp, run the target once on each file named.
+  file(GLOB inputs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}/*")
+  if(inputs)
+    string(REGEX REPLACE "^fuzz_" "" short "${name}")
+    add_test(NAME fuzz_replay.${short} COMMAND ${name} ${inputs})
+    set_tests_properties(fuzz_replay.${short} PROPERTIES TIMEOUT 300)
+  endif()
 endforeach()
