@@ -25,8 +25,13 @@ function(floorcue_install_core)
   target_include_directories(floorcue_core INTERFACE "$<INSTALL_INTERFACE:${include_dir}>")
   set_target_properties(floorcue_core PROPERTIES EXPORT_NAME core)
   install(TARGETS floorcue_core EXPORT floorcueTargets ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
-  # The formats plugin, where the programs look for it (core/formats/formats_plugin.hpp).
-  install(TARGETS floorcue_formats LIBRARY DESTINATION "${FLOORCUE_FORMATS_INSTALL_DIR}")
+  # The formats plugin, where the programs look for it (core/formats/formats_plugin.hpp). They
+  # refuse it when group or others can write it or its folder: modes set here, not by the umask
+  # of whoever installs or packages.
+  set(CMAKE_INSTALL_DEFAULT_DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ
+      GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  install(TARGETS floorcue_formats LIBRARY DESTINATION "${FLOORCUE_FORMATS_INSTALL_DIR}"
+          PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
   # `cmake --install --strip` and the Debian package (CPACK_STRIP_FILES) strip the binaries;
   # CMake leaves static libraries alone, and the core's debug information is most of its size.
   install(CODE "if(CMAKE_INSTALL_DO_STRIP)

@@ -91,9 +91,17 @@ target_link_libraries(floorcue_core PUBLIC Eigen3::Eigen OpenCV::minimal nlohman
 target_link_libraries(floorcue_core PRIVATE $<BUILD_INTERFACE:valijson>)
 
 # libfloorcue_formats.so: the readers that need GDAL and OpenCV's imgcodecs, loaded by the core
-# on first use (core/formats/formats_plugin.hpp says why). It is put where the programs look for
-# it, ../lib/floorcue/ from their folder, in the build tree as once installed. The few core
-# sources the GDAL reader calls are compiled into it as well (position-independent).
+# on first use (core/formats/formats_plugin.hpp says why). The programs look for it in one place,
+# ../lib/floorcue/ from their folder as installed, and the build tree puts it there for the
+# programs in build/cli/ and build/editor/ (so build/lib/floorcue/): no absolute path of the build
+# is compiled into what gets installed. The few core sources the GDAL reader calls are compiled
+# into it as well (position-independent).
+set(FLOORCUE_FORMATS_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/floorcue")
+file(RELATIVE_PATH FLOORCUE_FORMATS_FROM_BINDIR "${CMAKE_INSTALL_FULL_BINDIR}"
+     "${CMAKE_INSTALL_FULL_LIBDIR}/floorcue/libfloorcue_formats.so")
+cmake_path(ABSOLUTE_PATH FLOORCUE_FORMATS_FROM_BINDIR BASE_DIRECTORY "${PROJECT_BINARY_DIR}/cli" NORMALIZE
+           OUTPUT_VARIABLE FLOORCUE_FORMATS_BUILD_FILE)
+cmake_path(GET FLOORCUE_FORMATS_BUILD_FILE PARENT_PATH FLOORCUE_FORMATS_BUILD_DIR)
 file(GLOB FLOORCUE_FORMATS_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/formats/module/*.cpp")
 if(GDAL_FOUND)
   file(GLOB FLOORCUE_GDAL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cad/gdal/*.cpp")
@@ -108,16 +116,18 @@ if(GDAL_FOUND)
   target_compile_definitions(floorcue_formats PRIVATE FLOORCUE_HAVE_GDAL=1)
 endif()
 set_target_properties(floorcue_formats PROPERTIES
-  LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib/floorcue"
+  LIBRARY_OUTPUT_DIRECTORY "${FLOORCUE_FORMATS_BUILD_DIR}"
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# The core refuses a plugin that group or others can change; under a umask of 002 the linker
+# would make it (and its folder) group-writable.
+add_custom_command(TARGET floorcue_formats POST_BUILD
+                   COMMAND chmod go-w "$<TARGET_FILE:floorcue_formats>" "${FLOORCUE_FORMATS_BUILD_DIR}")
 floorcue_set_warnings(floorcue_formats)
 add_dependencies(floorcue_core floorcue_formats)  # whatever links the core can load it
-# Where the core looks for it (formats_plugin.cpp; only that file is compiled with these).
-set(FLOORCUE_FORMATS_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/floorcue")
-file(RELATIVE_PATH FLOORCUE_FORMATS_FROM_BINDIR "${CMAKE_INSTALL_FULL_BINDIR}"
-     "${CMAKE_INSTALL_FULL_LIBDIR}/floorcue/libfloorcue_formats.so")
+# Where the core looks for it, relative to the program (formats_plugin.cpp; only that file is
+# compiled with it).
 set_source_files_properties(formats/formats_plugin.cpp PROPERTIES COMPILE_DEFINITIONS
-  "FLOORCUE_FORMATS_PLUGIN_FROM_BINDIR=\"${FLOORCUE_FORMATS_FROM_BINDIR}\";FLOORCUE_FORMATS_PLUGIN_BUILD_PATH=\"$<TARGET_FILE:floorcue_formats>\";FLOORCUE_FORMATS_PLUGIN_INSTALL_PATH=\"${CMAKE_INSTALL_FULL_LIBDIR}/floorcue/libfloorcue_formats.so\"")
+  "FLOORCUE_FORMATS_PLUGIN_FROM_BINDIR=\"${FLOORCUE_FORMATS_FROM_BINDIR}\"")
 if(FLOORCUE_ROS1_BAG)  # ROS bag import, see above
   get_filename_component(FLOORCUE_ROS_PREFIX_INCLUDE "${FLOORCUE_PLUGINLIB_INCLUDE}" DIRECTORY)
   # Only the ROS 1 reader sees the ROS headers (as system headers: their warnings are not ours).

@@ -45,13 +45,19 @@ inline constexpr int kFormatsPluginAbi = 1;
 // The plugin's one exported symbol: extern "C" const FormatsPlugin* floorcue_formats_plugin().
 inline constexpr const char* kFormatsPluginEntry = "floorcue_formats_plugin";
 
-// The plugin, loaded once per process (thread-safe), or nullptr when it cannot be loaded. It is
-// looked for at $FLOORCUE_FORMATS_PLUGIN (a file) when that is set, else beside the program
-// (../lib/floorcue/ from its folder, as installed, and so in the build tree too), else in the
-// build tree and the install prefix this floorcue was built for.
+// The plugin, loaded once per process (thread-safe), or nullptr when it cannot be loaded. One
+// file is tried, never a second: $FLOORCUE_FORMATS_PLUGIN when that is set (a file the user
+// trusts), else formats_plugin_beside() the running program, which is where it is installed and
+// where the build tree puts it. It is refused when it or its folder can be changed by anyone but
+// root and the user running the program (owned by another user, writable by group or others),
+// as ld.so's secure mode does; docs/install.md, "The formats plugin", says why.
 [[nodiscard]] const FormatsPlugin* formats_plugin();
 
-// Where it was loaded from, or why not: the paths tried and what dlopen said.
+// Where the program `program` (a path to the executable) looks for the plugin:
+// ../lib/floorcue/libfloorcue_formats.so from its folder, as installed.
+[[nodiscard]] std::filesystem::path formats_plugin_beside(const std::filesystem::path& program);
+
+// Where it was loaded from, or why not: the file tried and what was wrong with it.
 [[nodiscard]] std::string formats_plugin_status();
 
 // The plugin, or floorcue::Error at `where` saying that `what_for` needs it, and

@@ -7,6 +7,7 @@
 
 #include "core/cad/cad_flags.hpp"
 #include "core/cad/cad_reader.hpp"
+#include "core/formats/formats_plugin.hpp"
 #include "core/map/native_format.hpp"
 #include "editor/widgets/cad_import_dialog.hpp"
 #include "editor_test_support.hpp"
@@ -26,6 +27,12 @@ class TestCadImport : public QObject {
  private Q_SLOTS:
   void initTestCase() {
     QStandardPaths::setTestModeEnabled(true);
+    // This test program is not beside build/lib/floorcue/ as the programs are (the plugin is
+    // looked for only there, core/formats/formats_plugin.hpp): it names the one the build's
+    // editor loads. A plugin that does not load fails the test rather than skipping it.
+    qputenv("FLOORCUE_FORMATS_PLUGIN",
+            QByteArray::fromStdString(formats_plugin_beside(FLOORCUE_EDITOR_BINARY).string()));
+    QVERIFY2(formats_plugin() != nullptr, formats_plugin_status().c_str());
     if (!cad_support_available()) QSKIP("floorcue was built without GDAL: no CAD import");
   }
 

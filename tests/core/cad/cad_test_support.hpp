@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/cad/cad_reader.hpp"
+#include "core/formats/formats_plugin.hpp"
 
 namespace floorcue::test {
 
@@ -20,11 +21,14 @@ namespace floorcue::test {
 
 }  // namespace floorcue::test
 
-// Skips when this build has no CAD support (no GDAL).
-#define FLOORCUE_REQUIRE_CAD()                                                    \
-  do {                                                                            \
-    if (!::floorcue::cad_support_available())                                     \
-      GTEST_SKIP() << "this build has no CAD support (GDAL not found); skipping"; \
+// Skips when this build has no CAD support (no GDAL); fails when the formats plugin does not load
+// (the test programs in build/tests/ find build/lib/floorcue/ as the installed programs do, and a
+// plugin they cannot load must not pass as a skip).
+#define FLOORCUE_REQUIRE_CAD()                                                               \
+  do {                                                                                       \
+    ASSERT_NE(::floorcue::formats_plugin(), nullptr) << ::floorcue::formats_plugin_status(); \
+    if (!::floorcue::cad_support_available())                                                \
+      GTEST_SKIP() << "this build has no CAD support (GDAL not found); skipping";            \
   } while (0)
 
 // Skips when python3-ezdxf is missing or there is no CAD support; fails when ezdxf is there but
