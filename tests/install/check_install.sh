@@ -8,6 +8,8 @@ set -euo pipefail
 build=$1 work=$2 editor=$3
 src=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# shellcheck source=tests/install/no_build_paths.sh
+source "$src/tests/install/no_build_paths.sh"
 rm -rf "$work"
 mkdir -p "$work"
 prefix=$work/prefix
@@ -34,6 +36,10 @@ missing=$(cd "$prefix/include/floorcue" && grep -rhoE '^#include "[^"]+"' . | se
 if leaks=$(grep -rlF -e "$src" -e "$(cd "$build" && pwd)" "$prefix/lib/cmake" "$prefix/include"); then
   fail "installed files name the source or build tree: $leaks"
 fi
+# Nor does any installed binary, the debug information aside (issue 23): the programs look for
+# the formats plugin relative to their own folder only, so no path of the build machine, and no
+# absolute path to a plugin, is compiled into them.
+no_build_paths "$prefix"/bin/* "$prefix"/lib/*.a "$prefix"/lib/floorcue/*.so
 "$prefix/bin/floorcue" --version | head -1 | grep -qx "floorcue [0-9.]*" || fail "installed floorcue --version"
 # The installed program loads the installed formats plugin (beside it), not the build tree's.
 loaded=$(LD_DEBUG=files "$prefix/bin/floorcue" --version 2>&1 >/dev/null)

@@ -6,7 +6,10 @@
 #   check_package.sh BUILD_DIR WORK_DIR EDITOR(ON|OFF)
 set -euo pipefail
 build=$1 work=$2 editor=$3
+src=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# shellcheck source=tests/install/no_build_paths.sh
+source "$src/tests/install/no_build_paths.sh"
 rm -rf "$work"
 mkdir -p "$work"
 cpack -G DEB --config "$build/CPackConfig.cmake" -B "$work" > "$work/cpack.log" 2>&1 || { cat "$work/cpack.log"; fail "cpack -G DEB"; }
@@ -46,6 +49,31 @@ loaded=$(LD_DEBUG=files "$work/root/usr/bin/floorcue" --version 2>&1 >/dev/null)
 grep -qF "file=$work/root/usr/lib/floorcue/libfloorcue_formats.so " <<< "$loaded" ||
   fail "the unpacked floorcue did not load the package's formats plugin"
 [[ $(head -1 <<< "$version") =~ ^floorcue\ [0-9]+\.[0-9]+\.[0-9]+$ ]] || fail "unexpected --version: $version"
+# No path of the build machine, and no absolute path to a plugin, in the package's binaries
+# (issue 23): they look for the plugin beside themselves only.
+no_build_paths "$work"/root/usr/bin/* "$work"/root/usr/lib/*.a "$work"/root/usr/lib/floorcue/*.so
+# Issue 23's reproduction: without the package's plugin, a command that needs it fails naming it,
+# and loads no other (the build tree's, an old /usr/local one).
+plugin=$work/root/usr/lib/floorcue/libfloorcue_formats.so
+mv "$plugin" "$work/plugin.so"
+printf '\377\330\377\340 not a whole JPEG' > "$work/plan.jpg"  # a JPEG's magic: needs the plugin
+if out=$(cd "$work" && LD_DEBUG=files env -u FLOORCUE_FORMATS_PLUGIN root/usr/bin/floorcue new plan.jpg \
+         --resolution 0.05 -o plan.floorcue.json 2>&1); then
+  fail "floorcue new of a JPEG succeeded without the formats plugin"
+fi
+grep -qF "the formats plugin $plugin (no such file)" <<< "$out" || fail "no clear error without the plugin: $out"
+if grep -E 'file=.*libfloorcue_formats' <<< "$out"; then fail "loaded a formats plugin from elsewhere"; fi
+# A plugin that others can write is refused, even beside the program.
+mv "$work/plugin.so" "$plugin"
+chmod o+w "$plugin"
+if out=$(cd "$work" && LD_DEBUG=files env -u FLOORCUE_FORMATS_PLUGIN root/usr/bin/floorcue new plan.jpg \
+         --resolution 0.05 -o plan.floorcue.json 2>&1); then
+  fail "floorcue new loaded a world-writable formats plugin"
+fi
+grep -qF "the formats plugin $plugin (refused: it is writable by others" <<< "$out" ||
+  fail "no clear error for a world-writable plugin: $out"
+if grep -E 'file=.*libfloorcue_formats' <<< "$out"; then fail "loaded a world-writable formats plugin"; fi
+chmod o-w "$plugin"
 if [ "$editor" = ON ]; then
   desktop-file-validate "$work/root/usr/share/applications/floorcue-editor.desktop" || fail "desktop file"
 fi
