@@ -121,10 +121,22 @@ CadImportResult new_map_from_cad(const std::filesystem::path& drawing_path, cons
 
 void save_map_and_floor_plans(SemanticMap& map, const std::filesystem::path& map_path) {
   const std::filesystem::path dir = map_path.has_parent_path() ? map_path.parent_path() : ".";
+  // The image names come from the map (`cad reimport` keeps the one it has): written only inside
+  // the map's folder, which the user named, never where a map someone sent names (issue 23).
   for (const Level& level : map.levels) {
     if (level.floor_plan.grid.empty() || level.floor_plan.image.empty()) continue;
-    const std::filesystem::path image(level.floor_plan.image);
-    save_occupancy_image(level.floor_plan.grid, image.is_absolute() ? image : dir / image);
+    const std::filesystem::path image = std::filesystem::path(level.floor_plan.image).lexically_normal();
+    if (image.is_absolute() || image.has_root_name() || image.empty() || *image.begin() == "..") {
+      throw Error("level " + level.id + "'s floor plan image " + level.floor_plan.image +
+                      " is not inside the map's folder; floorcue writes a floor plan only there (name one "
+                      "beside the map)",
+                  {map_path.string()});
+    }
+  }
+  for (const Level& level : map.levels) {
+    if (level.floor_plan.grid.empty() || level.floor_plan.image.empty()) continue;
+    save_occupancy_image(level.floor_plan.grid,
+                         dir / std::filesystem::path(level.floor_plan.image).lexically_normal());
   }
   save_semantic_map(map, map_path);
 }

@@ -78,7 +78,9 @@ struct CadImportResult {
                                                const CadImportOptions& options = {});
 
 // Writes the floor plan image of every level that has a grid (next to the map, as
-// floor_plan.image names it) and then the map itself, each atomically; sets map.path.
+// floor_plan.image names it) and then the map itself, each atomically; sets map.path. Throws
+// floorcue::Error, writing nothing, when an image is not inside the map's folder (absolute, or
+// up with "..").
 void save_map_and_floor_plans(SemanticMap& map, const std::filesystem::path& map_path);
 
 }  // namespace floorcue

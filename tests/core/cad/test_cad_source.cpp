@@ -133,5 +133,43 @@ TEST(CadReimport, KeepsTheUsersObjectsNamesAndDeletionsAndFollowsTheDrawing) {
   EXPECT_EQ(again.report.objects_removed, 0);
 }
 
+// `cad reimport` writes each level's floor plan where the map's floor_plan.image says. A map
+// from someone else may name any file there: it is written only inside the map's folder, and a
+// map that names one elsewhere writes nothing (issue 23).
+TEST(CadSource, FloorPlansAreWrittenOnlyInsideTheMapsFolder) {
+  TempDir dir;
+  std::filesystem::create_directories(dir / "maps");
+  const auto map_naming = [](const std::string& image) {
+    SemanticMap map;
+    map.classes = default_classes();
+    map.categories = default_categories();
+    Level level;
+    level.id = "0";
+    level.floor_plan.grid = OccupancyGrid(8, 6, 0.1, Point2(0, 0), 0);
+    level.floor_plan.image = image;
+    map.levels.push_back(level);
+    return map;
+  };
+  const std::filesystem::path map_path = dir / "maps" / "office.floorcue.json";
+  for (const std::string& image : {std::string("../outside.png"), std::string("plans/../../outside.png"),
+                                   (dir / "outside.png").string()}) {
+    SemanticMap map = map_naming(image);
+    try {
+      save_map_and_floor_plans(map, map_path);
+      ADD_FAILURE() << image << " was written";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("floor plan image " + image + " is not inside the map's folder"),
+                std::string::npos)
+          << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "outside.png")) << image;
+    EXPECT_FALSE(std::filesystem::exists(map_path)) << image;
+  }
+  SemanticMap inside = map_naming("plans/../office.png");
+  save_map_and_floor_plans(inside, map_path);
+  EXPECT_TRUE(std::filesystem::exists(dir / "maps" / "office.png"));
+  EXPECT_TRUE(std::filesystem::exists(map_path));
+}
+
 }  // namespace
 }  // namespace floorcue
