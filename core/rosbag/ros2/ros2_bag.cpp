@@ -48,7 +48,16 @@ std::vector<fs::path> storage_files(const fs::path& path) {
       const std::string compression = info["compression_format"].as<std::string>("");
       if (!compression.empty())
         throw Error("compressed bags (" + compression + ") are not supported", {metadata.string()});
-      for (const YAML::Node& f : info["relative_file_paths"]) files.push_back(dir / f.as<std::string>());
+      // Only files inside the bag's folder: a bag someone sent names no file elsewhere (issue 23).
+      for (const YAML::Node& f : info["relative_file_paths"]) {
+        const std::string name = f.as<std::string>();
+        const fs::path relative = fs::path(name).lexically_normal();
+        if (relative.empty() || relative.has_root_path() || *relative.begin() == "..") {
+          throw Error("relative_file_paths names " + name + ", which is not a file inside the bag's folder",
+                      {metadata.string()});
+        }
+        files.push_back(dir / relative);
+      }
     } catch (const YAML::Exception& e) {
       throw Error(std::string("cannot read metadata.yaml: ") + e.what(), {metadata.string()});
     }

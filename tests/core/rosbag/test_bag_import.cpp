@@ -119,5 +119,35 @@ TEST(BagReader, AbsentAndCorruptBagsAreErrors) {
   }
 }
 
+// metadata.yaml names the bag's .db3 files relative to its folder; one that names a file outside
+// it (up with "..", or absolute) is refused, not read, even when that file is a bag (issue 23).
+TEST(BagReader, Ros2MetadataNamesOnlyFilesInsideTheBag) {
+  FLOORCUE_REQUIRE_ROS2_BAG();
+  test::TempDir dir;
+  std::filesystem::path db3;
+  for (const auto& e : std::filesystem::directory_iterator(test::ros2_bag()))
+    if (e.path().extension() == ".db3") db3 = e.path();
+  ASSERT_FALSE(db3.empty());
+  std::filesystem::copy_file(db3, dir / "elsewhere.db3");
+  std::filesystem::create_directories(dir / "bag");
+  for (const std::string& name : {std::string("../elsewhere.db3"), (dir / "elsewhere.db3").string()}) {
+    test::write_text(dir / "bag" / "metadata.yaml",
+                     "rosbag2_bagfile_information:\n  storage_identifier: sqlite3\n  relative_file_paths:\n"
+                     "    - " +
+                         name + "\n");
+    try {
+      (void)rosbag::open_bag(dir / "bag");
+      ADD_FAILURE() << "opened the bag " << name << " names";
+    } catch (const Error& e) {
+      EXPECT_THAT(e.what(), HasSubstr("relative_file_paths names " + name +
+                                      ", which is not a file inside the bag's folder"));
+    }
+  }
+  std::filesystem::copy_file(db3, dir / "bag" / "inside.db3");
+  test::write_text(dir / "bag" / "metadata.yaml",
+                   "rosbag2_bagfile_information:\n  relative_file_paths:\n    - ./inside.db3\n");
+  EXPECT_FALSE(rosbag::open_bag(dir / "bag")->topics().empty());
+}
+
 }  // namespace
 }  // namespace floorcue
