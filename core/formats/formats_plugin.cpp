@@ -109,8 +109,9 @@ Loaded load() {
     return out;
   }
   if (std::string why = refusal(choice->file); !why.empty()) return failed(why);
-  // Never closed: the plugin's code is used until the process ends.
-  void* handle = dlopen(choice->file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  // Never closed: the plugin's code is used until the process ends. By its absolute path: a name
+  // without a slash would make dlopen search the library path instead of opening the file checked.
+  void* handle = dlopen(fs::absolute(choice->file).c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) return failed(std::string("not loadable: ") + dlerror());
   using Entry = const FormatsPlugin* (*)();
   const auto entry = reinterpret_cast<Entry>(dlsym(handle, kFormatsPluginEntry));

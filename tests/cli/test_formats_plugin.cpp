@@ -279,6 +279,31 @@ TEST(FormatsPlugin, APluginNamedByTheEnvironmentIsCheckedToo) {
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
 }
 
+// A name without a slash in FLOORCUE_FORMATS_PLUGIN is a file in the working directory, the one
+// that is checked; dlopen given that name would have searched LD_LIBRARY_PATH instead.
+TEST(FormatsPlugin, ARelativeNameIsTheFileThatWasChecked) {
+  test::TempDir tmp;
+  const fs::path jpeg = write_jpeg(tmp);
+  fs::copy_file(build_tree_plugin(), tmp / "libfloorcue_formats.so");
+  fs::create_directories(tmp / "elsewhere");
+  Dl_info info{};
+  ASSERT_NE(dladdr(reinterpret_cast<void*>(&cv::getNumberOfCPUs), &info), 0);
+  fs::copy_file(info.dli_fname, tmp / "elsewhere" / "libfloorcue_formats.so");
+  const std::string cmd =
+      "cd " + shell_quote(tmp.path()) + " && LD_LIBRARY_PATH=" + shell_quote(tmp / "elsewhere") +
+      " FLOORCUE_FORMATS_PLUGIN=libfloorcue_formats.so LD_DEBUG=files " + shell_quote(test::cli_binary()) +
+      " new plan.jpg --resolution 0.05 -o plan.floorcue.json 2>" + shell_quote(tmp / "err") +
+      " >/dev/null </dev/null";
+  const int status = std::system(cmd.c_str());
+  const std::string err = test::read_text(tmp / "err");
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << loaded_lines(err, "floorcue_formats");
+  EXPECT_NE(loaded_lines(err, "libfloorcue_formats")
+                .find("file=" + (tmp / "libfloorcue_formats.so").string() + " "),
+            std::string::npos)
+      << loaded_lines(err, "libfloorcue_formats");
+  EXPECT_EQ(loaded_lines(err, (tmp / "elsewhere").string()), "");
+}
+
 TEST(FormatsPlugin, ADrawingWithoutThePluginSaysWhereItLooked) {
   test::TempDir tmp;
   test::write_text(tmp / "plan.dxf", "0\nEOF\n");
