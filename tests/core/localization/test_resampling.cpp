@@ -57,6 +57,20 @@ TEST(EffectiveSampleSize, IsNForUniformAndOneForADegenerateSet) {
   EXPECT_DOUBLE_EQ(effective_sample_size(w), 1.0 / (0.0625 + 0.5625));
 }
 
+TEST(KldSampleBound, IsFoxsBoundAtSeveralBinCounts) {
+  // docs/localizer.md: ceil((k-1)/(2 eps) (1 - 2/(9(k-1)) + sqrt(2/(9(k-1))) z)^3), evaluated
+  // with python3 at eps = 0.05, z = 2.326. The Wilson-Hilferty cube approximates the chi-square
+  // 0.99 quantile over 2 eps (tables: 66.35, 113.45, 216.66, 1346.4 for k = 2, 4, 10, 100);
+  // without the cube the bound would be 19, 47, 121, 1097, 10335 at k = 2, 4, 10, 100, 1000.
+  EXPECT_EQ(kld_sample_bound(2, 0.05, 2.326), 66U);      // 65.840
+  EXPECT_EQ(kld_sample_bound(4, 0.05, 2.326), 114U);     // 113.670
+  EXPECT_EQ(kld_sample_bound(10, 0.05, 2.326), 217U);    // 216.940
+  EXPECT_EQ(kld_sample_bound(100, 0.05, 2.326), 1347U);  // 1346.490
+  EXPECT_EQ(kld_sample_bound(1000, 0.05, 2.326), 11060U);
+  EXPECT_EQ(kld_sample_bound(5000, 0.05, 2.326), 52346U);
+  EXPECT_EQ(kld_sample_bound(100, 0.01, 2.326), 6733U);  // five times the particles at eps / 5
+}
+
 TEST(KldSampleBound, GrowsWithTheOccupiedBinsAsFoxsBound) {
   EXPECT_EQ(kld_sample_bound(0, 0.05, 2.326), 0U);
   EXPECT_EQ(kld_sample_bound(1, 0.05, 2.326), 0U);
@@ -99,7 +113,7 @@ TEST(KldResample, FewParticlesForATightBeliefManyForASpreadOne) {
   std::vector<Pose2> four_bins;
   for (int i = 0; i < 4000; ++i) four_bins.push_back({0.25 + 0.5 * (i % 4), 0.25, 0.05});
   c.min_particles = 10;  // drawing stops once the count reaches the bound of the bins seen so far
-  EXPECT_EQ(kld_resample(particles_at(four_bins), c, 5000, rng).size(), kld_sample_bound(4, c.epsilon, c.z));
+  EXPECT_EQ(kld_resample(particles_at(four_bins), c, 5000, rng).size(), 114U);  // Fox's bound at k = 4
 }
 
 TEST(KldResample, DrawsByWeight) {
