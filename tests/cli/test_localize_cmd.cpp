@@ -25,23 +25,54 @@ using test::shell_quote;
 fs::path youbot() { return test::shared_data_dir() / "hsmcl-youbot"; }
 const Pose2 kYouBotTruth{-0.1538, 0.3127, -3.0874};  // first ground-truth record of the log
 
-TEST(LocalizeCmd, TracksTheRealYouBotFromItsGroundTruth) {
+// Weighted standard deviations of x and y of a particle snapshot, [[x, y, yaw, w], ...].
+std::pair<double, double> xy_spread(const nlohmann::ordered_json& particles) {
+  double sw = 0, mx = 0, my = 0;
+  for (const auto& p : particles) {
+    const double w = p[3].get<double>();
+    sw += w;
+    mx += w * p[0].get<double>();
+    my += w * p[1].get<double>();
+  }
+  mx /= sw;
+  my /= sw;
+  double vx = 0, vy = 0;
+  for (const auto& p : particles) {
+    const double w = p[3].get<double>() / sw;
+    vx += w * (p[0].get<double>() - mx) * (p[0].get<double>() - mx);
+    vy += w * (p[1].get<double>() - my) * (p[1].get<double>() - my);
+  }
+  return {std::sqrt(vx), std::sqrt(vy)};
+}
+
+TEST(LocalizeCmd, TracksTheRealYouBotFromAnOffsetPrior) {
+  // The robot stands still: only the LiDAR can pull a prior 0.3 m and 0.15 rad off the truth
+  // (std 0.3) onto it. Without Table II's gate every one of the 11 frames weighs.
   FLOORCUE_REQUIRE_SHARED_DATA("hsmcl-youbot");
   TempDir tmp;
+  test::write_text(tmp / "localizer.json", R"({"update": {"min_distance_m": 0}})");
   const auto r = run_floorcue("localize " + shell_quote(youbot() / "YouBotMap.yaml") + " " +
                               shell_quote(youbot() / "youbot-11-frames.jsonl") +
-                              " --method mcl --particles 2000 --initial-pose -0.1538,0.3127,-3.0874"
-                              " --initial-std 0.2,0.2,0.1 -o " +
-                              shell_quote(tmp / "est.tum"));
+                              " --method mcl --particles 2000 --seed 1 --initial-pose 0.1462,0.3127,3.0458"
+                              " --initial-std 0.3,0.3,0.3 --config " +
+                              shell_quote(tmp / "localizer.json") + " --particles-out " +
+                              shell_quote(tmp / "p.jsonl") + " --every 0 -o " + shell_quote(tmp / "est.tum"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("real time"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("final estimate:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("initialisation:  tracking"), std::string::npos) << r.out;
   const auto est = read_tum(tmp / "est.tum");
-  ASSERT_FALSE(est.empty());
+  ASSERT_EQ(est.size(), 11U);
   const Pose2& p = est.back().pose;
-  EXPECT_LT(std::hypot(p.x_m - kYouBotTruth.x_m, p.y_m - kYouBotTruth.y_m), 0.2);
+  EXPECT_LT(std::hypot(p.x_m - kYouBotTruth.x_m, p.y_m - kYouBotTruth.y_m), 0.1);
   EXPECT_LT(std::abs(wrap_angle(p.yaw_rad - kYouBotTruth.yaw_rad)), 0.1);
+  // The last particle snapshot is narrower than the prior in x and in y.
+  std::istringstream lines(test::read_text(tmp / "p.jsonl"));
+  std::string line, last;
+  while (std::getline(lines, line)) last = line;
+  const auto [sx, sy] = xy_spread(parse_json(last, "p.jsonl").at("particles"));
+  EXPECT_LT(sx, 0.3);
+  EXPECT_LT(sy, 0.3);
 }
 
 TEST(LocalizeCmd, OutputIsByteIdenticalOnAnyThreadCount) {

@@ -68,32 +68,48 @@ TEST(YouBotData, BeamEndLikelihoodPeaksAtTheGroundTruth) {
   EXPECT_GT(at_truth, model.likelihood(turned, y.first_scan.ends));
 }
 
-void expect_tracking_holds(const YouBot& y, LocalizerConfig c, size_t min_updates) {
-  Localizer loc(y.map, 0, y.header, c);
-  size_t updates = 0;
-  loc.on_update = [&](const FilterUpdate& u) {
-    ++updates;
-    const Pose2& e = loc.estimate().pose;
-    EXPECT_LT(std::hypot(e.x_m - y.truth.x_m, e.y_m - y.truth.y_m), 0.2) << "t = " << u.t_s;
-    EXPECT_LT(std::abs(wrap_angle(e.yaw_rad - y.truth.yaw_rad)), 0.1) << "t = " << u.t_s;
-  };
-  for (const LogRecord& r : y.records) loc.process(r);
-  loc.finish();
-  EXPECT_GE(updates, min_updates);
-}
-
-TEST(YouBotData, TrackingFromTheGroundTruthStaysWithinTwentyCentimetres) {
+TEST(YouBotData, TrackingFromAnOffsetPriorConvergesOnTheGroundTruth) {
+  // The robot stands still, so only the LiDAR can pull the cloud from a prior 0.3 m and
+  // 0.15 rad off the truth (std 0.3) onto it.
   FLOORCUE_REQUIRE_SHARED_DATA("hsmcl-youbot");
   const YouBot y = load();
   LocalizerConfig c;
   c.method = Method::kMcl;
   c.particles = 2000;
+  c.seed = 1;
+  const Pose2 prior{y.truth.x_m + 0.3, y.truth.y_m, y.truth.yaw_rad - 0.15};
+  c.initial_pose = InitialPose{prior, {0.3, 0.3, 0.3}};
+  c.update.min_distance_m = 0.0;  // without Table II's gate every one of the 11 frames weighs
+  Localizer loc(y.map, 0, y.header, c);
+  const PoseEstimate start = loc.estimate();
+  EXPECT_GT(std::hypot(start.pose.x_m - y.truth.x_m, start.pose.y_m - y.truth.y_m), 0.25);
+  size_t updates = 0;
+  loc.on_update = [&](const FilterUpdate&) { ++updates; };
+  for (const LogRecord& r : y.records) loc.process(r);
+  loc.finish();
+  EXPECT_EQ(updates, 11U);
+  const PoseEstimate& e = loc.estimate();
+  EXPECT_LT(std::hypot(e.pose.x_m - y.truth.x_m, e.pose.y_m - y.truth.y_m), 0.1);
+  EXPECT_LT(std::abs(wrap_angle(e.pose.yaw_rad - y.truth.yaw_rad)), 0.1);
+  // The cloud ends narrower than the prior it started from.
+  EXPECT_LT(e.xy_std_m, 0.3);
+  EXPECT_LT(e.yaw_std_rad, 0.3);
+  EXPECT_LT(e.xy_std_m, start.xy_std_m);
+  EXPECT_LT(e.yaw_std_rad, start.yaw_std_rad);
+}
+
+TEST(YouBotData, TableTwosGateLetsOnlyTheFirstScanOfAStandingRobotThrough) {
+  FLOORCUE_REQUIRE_SHARED_DATA("hsmcl-youbot");
+  const YouBot y = load();
+  LocalizerConfig c;
+  c.method = Method::kMcl;
+  c.particles = 500;
   c.initial_pose = InitialPose{y.truth, {0.2, 0.2, 0.1}};
-  // The robot stands still: Table II's gate lets the first scan through only.
-  expect_tracking_holds(y, c, 1);
-  // Without the gate every one of the 11 frames weighs the particles.
-  c.update.min_distance_m = 0.0;
-  expect_tracking_holds(y, c, 11);
+  Localizer loc(y.map, 0, y.header, c);
+  for (const LogRecord& r : y.records) loc.process(r);
+  loc.finish();
+  EXPECT_EQ(loc.stats().merged_scans, 11U);
+  EXPECT_EQ(loc.stats().lidar_updates, 1U);
 }
 
 }  // namespace
