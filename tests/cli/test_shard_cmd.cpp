@@ -156,6 +156,46 @@ TEST_F(ShardMergeErrors, ALogChangedSinceTheShardsRanIsNamed) {
   EXPECT_NE(r.err.find("corridor.jsonl: changed since the shards read it"), std::string::npos) << r.err;
 }
 
+TEST_F(ShardMergeErrors, AMapChangedSinceTheShardsRanIsNamed) {
+  SemanticMap map = load_semantic_map(map_);
+  map.levels[0].objects[0].rect.x_min_m += 0.2;  // one door drawn wider
+  save_semantic_map(map, map_);
+  const auto r = merge(parts(tmp_ / "parts", 3, {1, 2, 3}));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("office.floorcue.json: not the map the shards localized in"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(tmp_ / "merged" / "report.json"));
+}
+
+TEST_F(ShardMergeErrors, ShardsOfDifferentCountsAreRefused) {
+  ASSERT_EQ(run_floorcue("evaluate " + shell_quote(map_) + " " + shell_quote(log_) +
+                         " --methods mcl --runs 3 --particles 200 -q --seed 5 --shard 2/2 -o " +
+                         shell_quote(tmp_ / "halves"))
+                .exit_code,
+            0);
+  const auto r = merge(parts(tmp_ / "parts", 3, {1, 2, 3}) + parts(tmp_ / "halves", 2, {2}));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("halves/part-2-of-2.json: shard 2/2, but "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("part-1-of-3.json is shard 1/3: the partials come from splits into different numbers"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(tmp_ / "merged" / "report.json"));
+}
+
+TEST_F(ShardMergeErrors, AShardBeyondItsCountIsRefused) {
+  // Shard 4 of 3 (a partial whose index was edited: the index is checked before the fingerprint).
+  const fs::path part = tmp_ / "parts" / "part-3-of-3.json";
+  auto doc = parse_json(test::read_text(part), part.string());
+  ASSERT_EQ(doc["shard"]["index"], 3);
+  ASSERT_EQ(doc["shard"]["count"], 3);
+  doc["shard"]["index"] = 4;
+  test::write_text(tmp_ / "part-4-of-3.json", dump_canonical(doc));
+  const auto r = merge(parts(tmp_ / "parts", 3, {1, 2, 3}) + " " + shell_quote(tmp_ / "part-4-of-3.json"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("part-4-of-3.json: shard 4 of 3 does not exist"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(tmp_ / "merged" / "report.json"));
+}
+
 TEST_F(ShardMergeErrors, AnEditedPartialIsRefused) {
   const fs::path part = tmp_ / "parts" / "part-2-of-3.json";
   std::string text = test::read_text(part);
