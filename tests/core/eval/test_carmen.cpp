@@ -8,10 +8,14 @@
 #include <cmath>
 
 #include "core/eval/calibration.hpp"
+#include "core/eval/log_truth.hpp"
+#include "core/eval/metrics.hpp"
 #include "core/eval/runner.hpp"
 #include "core/localization/localization_map.hpp"
+#include "core/localization/localizer.hpp"
 #include "core/log/log_reader.hpp"
 #include "core/log/log_writer.hpp"
+#include "core/log/tum_trajectory.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace floorcue {
@@ -88,6 +92,39 @@ TEST_P(CarmenRun, CalibratedOnTheFirstHalfTracksTheSecondAtLeastAsWell) {
   if (with_defaults.metrics.ate_m) {
     EXPECT_LE(*with_fit.metrics.ate_m, *with_defaults.metrics.ate_m + 0.015) << GetParam();
   }
+}
+
+// README, Status: "localizes globally on five real robot runs". mcl from a uniform start over
+// the whole map (20,000 particles, as carmen_benchmark's global runs), seed 1, on the run's
+// first 40 s: the first converged estimate (Sec. IV-B: within 0.3 m and pi/4 of the ground
+// truth) comes within 30 s, and the estimate at 40 s is still converged, not a passing match.
+TEST_P(CarmenRun, LocalizesGloballyWithinThirtySeconds) {
+  FLOORCUE_REQUIRE_SHARED_DATA("carmen");
+  const std::filesystem::path dir = run_dir(GetParam());
+  const SemanticMap map = semantic_map_from_map_server(dir / "map.yaml");
+  const LogTruth truth = read_log_truth(dir / "log.jsonl.gz");
+  LocalizerConfig c;
+  c.method = Method::kMcl;
+  c.particles = 20000;  // as carmen_benchmark's global runs
+  c.seed = 1;
+  LogReader reader(dir / "log.jsonl.gz");
+  Localizer localizer(map, 0, reader.header(), c);
+  std::vector<StampedPose> estimates;
+  localizer.on_update = [&](const FilterUpdate& u) {
+    estimates.push_back({u.t_s, localizer.estimate().pose});
+  };
+  const TimeSpan first_40_s{truth.span.start_s, truth.span.start_s + 40.0};
+  while (const std::optional<LogRecord> r = reader.next()) {
+    if (record_time_s(*r) > first_40_s.end_s) break;
+    localizer.process(*r);
+  }
+  const RunMetrics m = evaluate_trajectory(estimates, truth.ground_truth, first_40_s);
+  ASSERT_TRUE(m.convergence_s) << GetParam() << " never converged in 40 s";
+  EXPECT_LE(*m.convergence_s, 30.0) << GetParam();
+  const std::vector<PoseError> errors = pose_errors(estimates, truth.ground_truth);
+  ASSERT_FALSE(errors.empty());
+  EXPECT_TRUE(errors.back().converged) << GetParam() << ": " << errors.back().translation_m << " m off at "
+                                       << errors.back().t_s - first_40_s.start_s << " s";
 }
 
 INSTANTIATE_TEST_SUITE_P(Carmen, CarmenRun, ::testing::ValuesIn(kRuns),
