@@ -11,6 +11,15 @@ foreach(src ${FLOORCUE_BENCHMARKS})
   floorcue_set_warnings(${name})
 endforeach()
 
+# The editor's Localization preview: how soon a cancelled run's worker stops (Qt, so only
+# when the editor is built; in a folder of its own, out of the glob above).
+if(TARGET floorcue_editor_lib)
+  add_executable(preview_cancel_benchmark editor/preview_cancel_benchmark.cpp)
+  target_link_libraries(preview_cancel_benchmark PRIVATE floorcue_editor_lib)
+  target_compile_definitions(preview_cancel_benchmark PRIVATE FLOORCUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  floorcue_set_warnings(preview_cancel_benchmark)
+endif()
+
 # The room segmentation figures that docs/room-segmentation.md reports, run as tests with the
 # command lines the README gives: they fail when a mean IoU drops below the documented floor,
 # and are skipped (exit 77) when ../shared/data is absent.
