@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace floorcue {
@@ -73,13 +74,22 @@ TEST(SemanticModel, AnOutlierFloorBoundsWhatOneWrongCueCosts) {
 TEST(SemanticModel, WithoutOutliersTheTableIsThePapersModelExactly) {
   const Fixture f;
   const SemanticModel m(f.masks, f.grid, {10.0, 0.0});
-  for (double off = -3.0; off <= 3.0; off += 0.37) {
-    const double expected = 1 - std::cos(std::remainder(off, 2 * kPi));  // nearest bin 9 or 18
-    const double d = m.distance({1.5, 1.5, 0.0}, {0, kPi / 2 + off});
-    EXPECT_LE(d, expected + 1e-6);  // bin 18 may be nearer than bin 9
-    EXPECT_GE(d, 0.0);
+  // Eq. (4) by hand: the door is visible in bins 9 and 18 (pi/2 and pi), so a cue at world
+  // bearing w has d = 1 - max(cos(w - pi/2), cos(w - pi)). Seen from yaw 0.4, at base bearing
+  // b^: w = 0.4 + b^. Around the whole circle, including where bin 18 is the nearer one.
+  const double yaw = 0.4;
+  int nearer_18 = 0;
+  for (double w = -3.1; w <= 3.1; w += 0.13) {
+    const double to_9 = std::cos(w - kPi / 2);
+    const double to_18 = std::cos(w - kPi);
+    nearer_18 += to_18 > to_9 ? 1 : 0;
+    const double expected = 1 - std::max(to_9, to_18);
+    EXPECT_NEAR(m.distance({1.5, 1.5, yaw}, {0, w - yaw}), expected, 1e-6) << "world bearing " << w;
   }
+  EXPECT_GT(nearer_18, 10);  // both bins were the nearest somewhere
   EXPECT_NEAR(m.distance({1.5, 1.5, 0.0}, {0, kPi / 2 + 0.3}), 1 - std::cos(0.3), 1e-6);
+  // Opposite both visible bins (w = -pi/4): d = 1 - cos(3 pi / 4), the largest it gets here.
+  EXPECT_NEAR(m.distance({1.5, 1.5, 0.0}, {0, -kPi / 4}), 1 + std::sqrt(0.5), 1e-6);
 }
 
 TEST(SemanticModel, RejectsAVisibilityMapOfAnotherSize) {
