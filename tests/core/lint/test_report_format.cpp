@@ -5,6 +5,7 @@
 #include "core/common/schema.hpp"
 #include "core/lint/report_format.hpp"
 #include "tests/core/lint/lint_test_maps.hpp"
+#include "tests/support/test_support.hpp"
 
 namespace floorcue::test {
 namespace {
@@ -106,9 +107,23 @@ TEST(LintReportText, GroupsByFileAndColoursOnlyWhenAsked) {
 }
 
 TEST(LintRuleTable, ListsEveryRule) {
+  // docs/lint-rules.md promises that `floorcue lint --list-rules` prints its table: the page must
+  // hold the generated table verbatim, under "## Rules", so that a rule missing from either (or
+  // a summary, name or default changed in one only) fails here.
+  const std::string docs = read_text(source_dir() / "docs" / "lint-rules.md");
   const std::string table = rules_markdown_table();
-  for (const LintRule& r : lint_rules())
-    EXPECT_NE(table.find("| " + std::string(r.id) + " |"), std::string::npos);
+  const size_t at = docs.find("\n" + table + "\n");
+  EXPECT_NE(at, std::string::npos)
+      << "docs/lint-rules.md does not hold the table `floorcue lint --list-rules` "
+         "prints; paste it under \"## Rules\":\n"
+      << table;
+  EXPECT_GT(at, docs.find("\n## Rules\n"));
+  // Each rule on a row of its own, once (ids are never reused).
+  for (const LintRule& r : lint_rules()) {
+    const std::string row = "\n| " + std::string(r.id) + " | `" + std::string(r.name) + "` |";
+    EXPECT_NE(docs.find(row), std::string::npos) << r.id;
+    EXPECT_EQ(docs.find(row), docs.rfind(row)) << r.id << " is listed twice";
+  }
 }
 
 }  // namespace
