@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 #include <string>
@@ -18,6 +19,11 @@ namespace {
 
 std::filesystem::path demo_dir() { return test::source_dir() / "maps/demo-office"; }
 SemanticMap demo_map() { return load_semantic_map(demo_dir() / "demo-office.floorcue.json"); }
+
+Rgb at_px(const cv::Mat& image, int x, int y) {
+  const cv::Vec3b v = image.at<cv::Vec3b>(y, x);
+  return {v[2], v[1], v[0]};
+}
 
 // Class name -> count of the stable (non-dynamic) objects whose centre lies in the room.
 std::map<std::string, int> static_classes_in(const SemanticMap& map, const Level& level, const Room& room) {
@@ -131,11 +137,70 @@ TEST(DemoOfficeMap, DoorsFillTheWallGapsBetweenTwoRooms) {
   EXPECT_EQ(doors, 8);
 }
 
-TEST(DemoOfficeMap, Renders) {
+// The tint of a room on white at alpha round(0.3 * 255) = 77 (docs: (c * 77 + 255 * 178 + 127) /
+// 255), by category, from the palette (66, 146, 198), (254, 178, 76), (65, 171, 93),
+// (221, 52, 151) of office, corridor, kitchen, meeting (the map's category order).
+const std::map<std::string, Rgb> kTint = {{"office", {198, 222, 238}},
+                                          {"corridor", {255, 232, 201}},
+                                          {"kitchen", {198, 230, 206}},
+                                          {"meeting", {245, 194, 224}}};
+
+TEST(DemoOfficeMap, RendersRoomsInTheirCategoryTintsDoorsInTheirColourAndALegend) {
   const SemanticMap map = demo_map();
-  const cv::Mat image = render_map(map, map.levels[0]);
-  EXPECT_GT(image.cols, 355 * 2);
-  EXPECT_GT(image.rows, 272 * 2);
+  const Level& level = map.levels[0];
+  const OccupancyGrid& g = level.floor_plan.grid;
+  RenderOptions o;  // scale 2, legend, room labels; no title, so the map lies at (10, 10)
+  o.title = false;
+  const cv::Mat image = render_map(map, level, o);
+  ASSERT_GT(image.cols, 10 + 355 * 2 + 10);
+  ASSERT_GT(image.rows, 10 + 272 * 2 + 10);
+  const auto pixel = [&](const Point2& p) {
+    const Eigen::Vector2i c = g.world_to_cell(p);
+    const cv::Vec3b v = image.at<cv::Vec3b>(10 + 2 * c.y(), 10 + 2 * c.x());
+    return Rgb{v[2], v[1], v[0]};
+  };
+  // Every room's free space, on a 0.2 m lattice, away from its objects (0.15 m) and from its
+  // label at the centre (1.3 m wide, 0.45 m high each side): its category's tint.
+  for (const Room& r : level.rooms) {
+    const Rect box = bounding_box(r.region);
+    const Point2 label = box.center();
+    int checked = 0;
+    int wrong = 0;
+    for (double x = box.x_min_m + 0.1; x < box.x_max_m; x += 0.2) {
+      for (double y = box.y_min_m + 0.1; y < box.y_max_m; y += 0.2) {
+        const Point2 p(x, y);
+        if (std::abs(x - label.x()) < 1.3 && std::abs(y - label.y()) < 0.45) continue;
+        const Eigen::Vector2i c = g.world_to_cell(p);
+        if (!g.is_free(c.x(), c.y())) continue;
+        const bool near_object =
+            std::any_of(level.objects.begin(), level.objects.end(), [&](const Object& ob) {
+              const Rect n = ob.rect.normalized();
+              return x > n.x_min_m - 0.15 && x < n.x_max_m + 0.15 && y > n.y_min_m - 0.15 &&
+                     y < n.y_max_m + 0.15;
+            });
+        if (near_object) continue;
+        ++checked;
+        wrong += pixel(p) == kTint.at(r.category) ? 0 : 1;
+      }
+    }
+    EXPECT_GT(checked, 100) << r.name;
+    EXPECT_EQ(wrong, 0) << r.name << ": " << wrong << " of " << checked << " points not in the " << r.category
+                        << " tint";
+  }
+  // The doors lie in wall gaps, in no room: at their centres the door colour (214, 39, 40) at
+  // alpha round(0.35 * 255) = 89 over white, (c * 89 + 255 * 166 + 127) / 255 = (241, 180, 180).
+  // A wall cell is black.
+  for (const Object& ob : level.objects) {
+    if (ob.class_name == "door") EXPECT_EQ(pixel(ob.rect.center()), Rgb(241, 180, 180)) << "door " << ob.id;
+  }
+  EXPECT_EQ(pixel({4.225, 10.0}), Rgb(0, 0, 0));  // between Office 101 and Office 102
+  // The legend's box 10 px right of the map (x 730), level with it; its first swatches (LegendStyle:
+  // padding 8, rows 20, swatches 14, after the "Rooms" heading) in the four tints, in order.
+  EXPECT_EQ(at_px(image, 730, 10), Rgb(128, 128, 128));
+  EXPECT_EQ(at_px(image, 745, 48), kTint.at("office"));
+  EXPECT_EQ(at_px(image, 745, 68), kTint.at("corridor"));
+  EXPECT_EQ(at_px(image, 745, 88), kTint.at("kitchen"));
+  EXPECT_EQ(at_px(image, 745, 108), kTint.at("meeting"));
 }
 
 }  // namespace
