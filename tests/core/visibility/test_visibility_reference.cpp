@@ -1,7 +1,9 @@
-// The fast builder against the plain ray-marching reference (issue: >= 99.5 % agreement of
-// (cell, class, bin) entries on JMap and on a generated building).
+// The fast builder against the plain ray-marching reference: every (cell, class, bin) entry
+// agrees, class by class, on JMap and on generated buildings (docs/visibility.md).
 
 #include <iostream>
+#include <set>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -14,9 +16,11 @@
 namespace floorcue::test {
 namespace {
 
-Agreement compare(const VisibilityMap& vis, const ReferenceVisibility& ref, const SemanticMap& map) {
+// Agreement of the (free cell, bin) entries of each modelled class (empty for dynamic ones).
+std::vector<Agreement> compare(const VisibilityMap& vis, const ReferenceVisibility& ref,
+                               const SemanticMap& map) {
   const OccupancyGrid& g = map.levels[0].floor_plan.grid;
-  Agreement a;
+  std::vector<Agreement> per_class(map.classes.size());
   for (int row = 0; row < g.height_px(); ++row) {
     for (int col = 0; col < g.width_px(); ++col) {
       if (!g.is_free(col, row)) continue;
@@ -24,24 +28,40 @@ Agreement compare(const VisibilityMap& vis, const ReferenceVisibility& ref, cons
         if (map.classes[static_cast<size_t>(c)].dynamic) continue;
         const BinMask fast = vis.visible_bins(col, row, c);
         const BinMask slow = ref.at(col, row, c);
+        Agreement& a = per_class[static_cast<size_t>(c)];
         a.entries += vis.bins();
         a.visible_in_reference += slow.count();
         a.mismatches += BinMask{fast.lo ^ slow.lo, fast.hi ^ slow.hi}.count();
       }
     }
   }
-  return a;
+  return per_class;
 }
 
+// docs/visibility.md: the builder and the reference agree on every entry, class by class. Every
+// class with an object in the level must be seen from somewhere, so that a class the builder
+// (or the reference) dropped cannot pass as "nothing to disagree about".
 void expect_agreement(const SemanticMap& map, const VisibilityConfig& config, const std::string& what) {
   const VisibilityMap vis = VisibilityMap::build(map, 0, config);
   const ReferenceVisibility ref = reference_visibility(map, 0, config.bins, config.max_range_m);
-  const Agreement a = compare(vis, ref, map);
-  std::cout << what << ": bins " << config.bins << ", range " << config.max_range_m << " m: " << a.mismatches
-            << " of " << a.entries << " entries differ (" << a.visible_in_reference << " visible), agreement "
-            << a.fraction() * 100 << " %\n";
-  EXPECT_GT(a.visible_in_reference, 0);
-  EXPECT_GE(a.fraction(), 0.995) << what;
+  const std::vector<Agreement> per_class = compare(vis, ref, map);
+  std::set<std::string> placed;
+  for (const Object& o : map.levels[0].objects) placed.insert(o.class_name);
+  int64_t mismatches = 0;
+  int64_t entries = 0;
+  for (size_t c = 0; c < per_class.size(); ++c) {
+    const ObjectClass& cls = map.classes[c];
+    const Agreement& a = per_class[c];
+    mismatches += a.mismatches;
+    entries += a.entries;
+    if (cls.dynamic) continue;
+    if (placed.contains(cls.name)) EXPECT_GT(a.visible_in_reference, 0) << what << ", class " << cls.name;
+    EXPECT_EQ(a.mismatches, 0) << what << ", class " << cls.name << ": " << a.mismatches << " of "
+                               << a.entries << " entries differ (" << a.visible_in_reference
+                               << " visible in the reference)";
+  }
+  std::cout << what << ": bins " << config.bins << ", range " << config.max_range_m << " m: " << mismatches
+            << " of " << entries << " entries differ\n";
 }
 
 TEST(VisibilityReference, GeneratedBuildingAgreesAtDefaultBins) {
