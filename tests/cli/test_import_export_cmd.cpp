@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/map/native_format.hpp"
+#include "tests/core/maphisto/maphisto_test_util.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace floorcue {
@@ -91,6 +93,21 @@ TEST(ExportMaphistoCmd, WritesAFolderThatImportsBack) {
                                   " --level ground");
   EXPECT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(test::read_text(tmp / "out" / "floor.config"), test::read_text(tmp / "out2" / "floor.config"));
+  // Imported back, the folder gives the map it was written from: everything a MAPhisto folder
+  // holds, exactly. Of the fixture's defects only the two real ones are left (the people
+  // reaching past the image, room 5 without pixels), as one warning line each.
+  const fs::path back = tmp / "back.floorcue.json";
+  const auto reimport =
+      run_floorcue("import maphisto " + shell_quote(tmp / "out") + " -o " + shell_quote(back));
+  ASSERT_EQ(reimport.exit_code, 0) << reimport.err;
+  EXPECT_NE(reimport.out.find("3 rooms, 6 objects, 4 classes, 4 categories (2 import warnings)"),
+            std::string::npos)
+      << reimport.out;
+  const auto warnings = lines(reimport.err);
+  ASSERT_EQ(warnings.size(), 2U) << reimport.err;
+  EXPECT_NE(warnings[0].find(": /rooms/2/objects/3/position: "), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[1].find(": /rooms/1: "), std::string::npos) << warnings[1];
+  test::expect_same_in_maphisto(load_semantic_map(map), load_semantic_map(back));
 }
 
 TEST(ImportExportCmd, MalformedInputsAreOneLineErrorsWithExitCode2) {
