@@ -56,33 +56,33 @@ TEST(RenderCommand, DrawsTheDemoMapsRoomsDoorsLegendAndScaleBar) {
   ASSERT_GT(image.cols, 10 + 710 + 10);
   int top = -1;  // the map's first row
   for (int y = 0; y < image.rows && top < 0; ++y) {
-    if (at(image, 720, y) == Rgb(128, 128, 128)) top = y + 1;
+    if (at(image, 720, y) == (Rgb{128, 128, 128})) top = y + 1;
   }
   ASSERT_GT(top, 10);  // below the title
   ASSERT_GT(image.rows, top + 544 + 10);
-  EXPECT_EQ(at(image, 720, top + 544), Rgb(128, 128, 128));  // the frame's last row
-  EXPECT_EQ(at(image, 9, top + 100), Rgb(128, 128, 128));    // and its left column
+  EXPECT_EQ(at(image, 720, top + 544), (Rgb{128, 128, 128}));  // the frame's last row
+  EXPECT_EQ(at(image, 9, top + 100), (Rgb{128, 128, 128}));    // and its left column
   // World (x, y) m -> pixel (10 + 40 (x + 0.5), top + 544 - 40 (y + 0.5)).
   const auto pixel = [&](double x, double y) {
     return at(image, 10 + static_cast<int>(40 * (x + 0.5)), top + static_cast<int>(544 - 40 * (y + 0.5)));
   };
   // Room tints (alpha 77 over white) of office, corridor, kitchen and meeting room, at points of
   // free space away from objects and labels; a wall; a door's fill, (214, 39, 40) at alpha 89.
-  EXPECT_EQ(pixel(1.0, 8.5), Rgb(198, 222, 238));    // Office 101
-  EXPECT_EQ(pixel(4.0, 6.3), Rgb(255, 232, 201));    // Corridor
-  EXPECT_EQ(pixel(11.5, 8.2), Rgb(198, 230, 206));   // Kitchen
-  EXPECT_EQ(pixel(5.0, 4.3), Rgb(245, 194, 224));    // Meeting room
-  EXPECT_EQ(pixel(4.225, 10.0), Rgb(0, 0, 0));       // the wall between Office 101 and 102
-  EXPECT_EQ(pixel(1.1, 7.375), Rgb(241, 180, 180));  // door 1
+  EXPECT_EQ(pixel(1.0, 8.5), (Rgb{198, 222, 238}));    // Office 101
+  EXPECT_EQ(pixel(4.0, 6.3), (Rgb{255, 232, 201}));    // Corridor
+  EXPECT_EQ(pixel(11.5, 8.2), (Rgb{198, 230, 206}));   // Kitchen
+  EXPECT_EQ(pixel(5.0, 4.3), (Rgb{245, 194, 224}));    // Meeting room
+  EXPECT_EQ(pixel(4.225, 10.0), (Rgb{0, 0, 0}));       // the wall between Office 101 and 102
+  EXPECT_EQ(pixel(1.1, 7.375), (Rgb{241, 180, 180}));  // door 1
   // The legend 10 px right of the map, level with its top; its first swatch the office tint.
-  EXPECT_EQ(at(image, 730, top), Rgb(128, 128, 128));
-  EXPECT_EQ(at(image, 745, top + 38), Rgb(198, 222, 238));
+  EXPECT_EQ(at(image, 730, top), (Rgb{128, 128, 128}));
+  EXPECT_EQ(at(image, 745, top + 38), (Rgb{198, 222, 238}));
   // The scale bar, 10 px below the map after 5 px ticks: the longest round length up to a third
   // of the map's width (236 px) is 5 m = 200 px, black from x 10 to 209.
   const int bar_row = top + 544 + 10 + 5 + 2;
-  EXPECT_EQ(at(image, 10, bar_row), Rgb(0, 0, 0));
-  EXPECT_EQ(at(image, 209, bar_row), Rgb(0, 0, 0));
-  EXPECT_EQ(at(image, 210, bar_row), Rgb(255, 255, 255));
+  EXPECT_EQ(at(image, 10, bar_row), (Rgb{0, 0, 0}));
+  EXPECT_EQ(at(image, 209, bar_row), (Rgb{0, 0, 0}));
+  EXPECT_EQ(at(image, 210, bar_row), (Rgb{255, 255, 255}));
   // --level 0 picks the same level as no --level.
   const auto b = test::run_floorcue("render '" + demo + "' -o '" + (tmp / "b.png").string() + "' --level 0");
   ASSERT_EQ(b.exit_code, 0) << b.err;

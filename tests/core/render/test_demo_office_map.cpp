@@ -191,12 +191,13 @@ TEST(DemoOfficeMap, RendersRoomsInTheirCategoryTintsDoorsInTheirColourAndALegend
   // alpha round(0.35 * 255) = 89 over white, (c * 89 + 255 * 166 + 127) / 255 = (241, 180, 180).
   // A wall cell is black.
   for (const Object& ob : level.objects) {
-    if (ob.class_name == "door") EXPECT_EQ(pixel(ob.rect.center()), Rgb(241, 180, 180)) << "door " << ob.id;
+    if (ob.class_name == "door")
+      EXPECT_EQ(pixel(ob.rect.center()), (Rgb{241, 180, 180})) << "door " << ob.id;
   }
-  EXPECT_EQ(pixel({4.225, 10.0}), Rgb(0, 0, 0));  // between Office 101 and Office 102
+  EXPECT_EQ(pixel({4.225, 10.0}), (Rgb{0, 0, 0}));  // between Office 101 and Office 102
   // The legend's box 10 px right of the map (x 730), level with it; its first swatches (LegendStyle:
   // padding 8, rows 20, swatches 14, after the "Rooms" heading) in the four tints, in order.
-  EXPECT_EQ(at_px(image, 730, 10), Rgb(128, 128, 128));
+  EXPECT_EQ(at_px(image, 730, 10), (Rgb{128, 128, 128}));
   EXPECT_EQ(at_px(image, 745, 48), kTint.at("office"));
   EXPECT_EQ(at_px(image, 745, 68), kTint.at("corridor"));
   EXPECT_EQ(at_px(image, 745, 88), kTint.at("kitchen"));

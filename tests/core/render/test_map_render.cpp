@@ -127,29 +127,29 @@ TEST(RenderMap, LegendSwatchesShowTheMapsColoursAtHandComputedPixels) {
   const cv::Mat image = cv::imdecode(std::vector<uchar>(png.begin(), png.end()), cv::IMREAD_COLOR);
   ASSERT_FALSE(image.empty());
   // The map (16 x 12 px at (10, 10)) is where it is without the legend.
-  EXPECT_EQ(at(image, 10, 10), Rgb(0, 0, 0));
-  EXPECT_EQ(at(image, 12, 12), Rgb(198, 222, 238));
+  EXPECT_EQ(at(image, 10, 10), (Rgb{0, 0, 0}));
+  EXPECT_EQ(at(image, 12, 12), (Rgb{198, 222, 238}));
   // The legend box (LegendStyle at scale 2: padding 8, rows 20, swatches 14, gap 6) is 10 px
   // right of the map, level with its top: x0 = 10 + 16 + 10 = 36, y0 = 10, grey border. It is
   // 8 + 20 ("Rooms") + 2 x 20 + 6 + 20 ("Objects") + 20 + 8 = 122 px tall; the canvas grows
   // below the map to hold it and a 10 px margin: 10 + 12 + max(10, 122 + 10 - 12) = 142 rows.
   ASSERT_EQ(image.rows, 142);
-  EXPECT_EQ(at(image, 36, 10), Rgb(128, 128, 128));
-  EXPECT_EQ(at(image, 36, 131), Rgb(128, 128, 128));
-  EXPECT_EQ(at(image, 37, 11), Rgb(255, 255, 255));
-  EXPECT_EQ(at(image, 36, 132), Rgb(255, 255, 255));
+  EXPECT_EQ(at(image, 36, 10), (Rgb{128, 128, 128}));
+  EXPECT_EQ(at(image, 36, 131), (Rgb{128, 128, 128}));
+  EXPECT_EQ(at(image, 37, 11), (Rgb{255, 255, 255}));
+  EXPECT_EQ(at(image, 36, 132), (Rgb{255, 255, 255}));
   // Swatches at x 44..57; a room's row k (0, 1) starts at y0 + 8 + 20 + 20 k, its swatch 3 px
   // lower, grey-edged, filled with the tint as on the map: office (198, 222, 238) first,
   // kitchen (198, 230, 206) second (the map's category order).
-  EXPECT_EQ(at(image, 44, 41), Rgb(160, 160, 160));
-  EXPECT_EQ(at(image, 51, 48), Rgb(198, 222, 238));
-  EXPECT_EQ(at(image, 51, 68), Rgb(198, 230, 206));
+  EXPECT_EQ(at(image, 44, 41), (Rgb{160, 160, 160}));
+  EXPECT_EQ(at(image, 51, 48), (Rgb{198, 222, 238}));
+  EXPECT_EQ(at(image, 51, 68), (Rgb{198, 230, 206}));
   // The objects' section after a 6 px gap and its heading: row y 104, swatch y 107..120 with a
   // 2 px outline in the sink's colour and the fill at alpha 89 over white:
   // ((31, 119, 180) * 89 + 255 * 166 + 127) / 255 = (177, 208, 229).
-  EXPECT_EQ(at(image, 44, 107), Rgb(31, 119, 180));
-  EXPECT_EQ(at(image, 45, 108), Rgb(31, 119, 180));
-  EXPECT_EQ(at(image, 51, 114), Rgb(177, 208, 229));
+  EXPECT_EQ(at(image, 44, 107), (Rgb{31, 119, 180}));
+  EXPECT_EQ(at(image, 45, 108), (Rgb{31, 119, 180}));
+  EXPECT_EQ(at(image, 51, 114), (Rgb{177, 208, 229}));
   // Each row has its label right of the swatch (x from 44 + 14 + 6 = 64), and the headings are
   // above the swatches; the swatch column holds no text.
   EXPECT_TRUE(has_ink(image, {64, 38, image.cols - 64, 20}));   // office (1)
