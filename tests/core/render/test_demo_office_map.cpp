@@ -191,8 +191,9 @@ TEST(DemoOfficeMap, RendersRoomsInTheirCategoryTintsDoorsInTheirColourAndALegend
   // alpha round(0.35 * 255) = 89 over white, (c * 89 + 255 * 166 + 127) / 255 = (241, 180, 180).
   // A wall cell is black.
   for (const Object& ob : level.objects) {
-    if (ob.class_name == "door")
+    if (ob.class_name == "door") {
       EXPECT_EQ(pixel(ob.rect.center()), (Rgb{241, 180, 180})) << "door " << ob.id;
+    }
   }
   EXPECT_EQ(pixel({4.225, 10.0}), (Rgb{0, 0, 0}));  // between Office 101 and Office 102
   // The legend's box 10 px right of the map (x 730), level with it; its first swatches (LegendStyle:
