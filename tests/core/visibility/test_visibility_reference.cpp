@@ -55,7 +55,9 @@ void expect_agreement(const SemanticMap& map, const VisibilityConfig& config, co
     mismatches += a.mismatches;
     entries += a.entries;
     if (cls.dynamic) continue;
-    if (placed.contains(cls.name)) EXPECT_GT(a.visible_in_reference, 0) << what << ", class " << cls.name;
+    if (placed.contains(cls.name)) {
+      EXPECT_GT(a.visible_in_reference, 0) << what << ", class " << cls.name;
+    }
     EXPECT_EQ(a.mismatches, 0) << what << ", class " << cls.name << ": " << a.mismatches << " of "
                                << a.entries << " entries differ (" << a.visible_in_reference
                                << " visible in the reference)";
