@@ -1,5 +1,13 @@
 # One GoogleTest binary per module folder: tests/core/<module>/ -> test_core_<module>,
 # tests/cli/ -> test_cli. The editor's QtTest binary lives in tests/editor/.
+# Test programs keep line tables only (-g1): enough for a backtrace and for breakpoints by line,
+# and a quarter less compile time than RelWithDebInfo's full -g (a unity batch of the lint
+# tests: 21.8 s of CPU with -g, 17.1 s with -g1). floorcue's own code keeps full -g. (Sanitizer
+# builds have line tables everywhere already.)
+if(NOT FLOORCUE_SANITIZE)
+  add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)
+endif()
+
 find_package(GTest REQUIRED)
 include(GoogleTest)
 

@@ -1,4 +1,6 @@
 # Benchmark programs: each prints its figures; they are run by hand (README), not by ctest.
+# Line tables only, as the tests (tests/CMakeLists.txt). Not built in sanitizer builds.
+add_compile_options($<$<CONFIG:RelWithDebInfo>:-g1>)
 file(GLOB FLOORCUE_BENCHMARKS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 foreach(src ${FLOORCUE_BENCHMARKS})
   get_filename_component(name "${src}" NAME_WE)

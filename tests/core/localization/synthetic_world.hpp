@@ -263,4 +263,26 @@ inline std::vector<Pose2> route_trajectory(const std::vector<Point2>& waypoints,
   return out;
 }
 
+// The office world of the localizer tests, made once per test process: the map at 0.1 m, its
+// brute-force visibility and a 181-beam YouBot rig.
+struct OfficeWorld {
+  SemanticMap map = make_office_map(0.1);
+  BearingMasks visibility = brute_force_visibility(map);
+  LogHeader rig = youbot_rig(181);
+};
+inline const OfficeWorld& office_world() {
+  static const OfficeWorld w;
+  return w;
+}
+
+// The log of a drive through `waypoints` of office_world() (route_trajectory: 0.5 m/s, 1 rad/s,
+// 20 Hz poses).
+inline std::vector<LogRecord> simulate_office_route(const std::vector<Point2>& waypoints, double start_yaw) {
+  std::vector<LogRecord> out;
+  const auto traj = route_trajectory(waypoints, start_yaw, 0.5, 1.0, 20.0);
+  simulate_log(office_world().map, office_world().rig, traj, {},
+               [&](const LogRecord& r) { out.push_back(r); });
+  return out;
+}
+
 }  // namespace floorcue::test

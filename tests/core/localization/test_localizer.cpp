@@ -13,24 +13,8 @@ namespace floorcue {
 namespace {
 
 using test::kPi;
-
-struct World {
-  SemanticMap map = test::make_office_map(0.1);
-  BearingMasks visibility = test::brute_force_visibility(map);
-  LogHeader rig = test::youbot_rig(181);
-};
-
-const World& world() {
-  static const World w;
-  return w;
-}
-
-std::vector<LogRecord> simulate(const std::vector<Point2>& waypoints, double start_yaw) {
-  std::vector<LogRecord> out;
-  const auto traj = test::route_trajectory(waypoints, start_yaw, 0.5, 1.0, 20.0);
-  test::simulate_log(world().map, world().rig, traj, {}, [&](const LogRecord& r) { out.push_back(r); });
-  return out;
-}
+using test::office_world;
+using test::simulate_office_route;
 
 struct Replay {
   std::vector<std::pair<double, Pose2>> estimates;
@@ -73,10 +57,10 @@ LocalizerConfig config(Method m, size_t particles) {
 const std::vector<Point2> kTour = {{1.0, 1.0}, {2.0, 1.0}, {2.0, 4.0}, {2.0, 1.0}, {6.0, 1.0}, {6.0, 4.5}};
 
 TEST(Localizer, TrackingFromTheTruthStaysClose) {
-  const auto records = simulate(kTour, 0.0);
+  const auto records = simulate_office_route(kTour, 0.0);
   LocalizerConfig c = config(Method::kMcl, 2000);
   c.initial_pose = InitialPose{{1.0, 1.0, 0.0}, {0.1, 0.1, 0.05}};
-  Localizer loc(world().map, 0, world().rig, c);
+  Localizer loc(office_world().map, 0, office_world().rig, c);
   const Replay r = run(loc, records);
   ASSERT_GT(r.estimates.size(), 50U);
   for (size_t i = 0; i < r.estimates.size(); ++i) {
@@ -89,8 +73,9 @@ TEST(Localizer, TrackingFromTheTruthStaysClose) {
 
 TEST(Localizer, SemanticCuesTellIdenticalRoomsApart) {
   // Start in office B facing its desk: the floor plan alone cannot say A or B.
-  const auto records = simulate({{6.0, 4.0}, {6.0, 5.5}, {5.0, 5.5}, {5.0, 3.5}}, kPi / 2);
-  Localizer loc(world().map, 0, world().rig, config(Method::kSmcl, 5000), &world().visibility);
+  const auto records = simulate_office_route({{6.0, 4.0}, {6.0, 5.5}, {5.0, 5.5}, {5.0, 3.5}}, kPi / 2);
+  Localizer loc(office_world().map, 0, office_world().rig, config(Method::kSmcl, 5000),
+                &office_world().visibility);
   const Replay r = run(loc, records);
   ASSERT_FALSE(r.estimates.empty());
   EXPECT_LT(position_error(r, r.estimates.size() - 1), 0.3);
@@ -99,13 +84,13 @@ TEST(Localizer, SemanticCuesTellIdenticalRoomsApart) {
 }
 
 TEST(Localizer, SameOutputOnAnyThreadCount) {
-  const auto records = simulate({{6.0, 4.0}, {6.0, 5.5}, {5.0, 5.5}}, kPi / 2);
+  const auto records = simulate_office_route({{6.0, 4.0}, {6.0, 5.5}, {5.0, 5.5}}, kPi / 2);
   std::vector<Replay> runs;
   std::vector<ParticleSet> finals;
   for (int threads : {1, 2, 3}) {
     LocalizerConfig c = config(Method::kSmcl, 3000);  // 3 blocks of particles, unevenly shared
     c.threads = threads;
-    Localizer loc(world().map, 0, world().rig, c, &world().visibility);
+    Localizer loc(office_world().map, 0, office_world().rig, c, &office_world().visibility);
     runs.push_back(run(loc, records));
     finals.push_back(loc.particles());
   }
@@ -123,7 +108,7 @@ TEST(Localizer, WeightsAccumulateBetweenResamplings) {
   c.recovery.mode = RecoveryMode::kNone;
   c.semantic.gate_on_motion = false;  // two frames of a standing robot: both count here
   c.initial_pose = InitialPose{{2.0, 4.0, 0.0}, {0.5, 0.5, 0.5}};
-  Localizer loc(world().map, 0, world().rig, c, &world().visibility);
+  Localizer loc(office_world().map, 0, office_world().rig, c, &office_world().visibility);
   const ParticleSet before = loc.particles();
   const Detection desk{"desk", 0.9, {200, 0, 260, 1}};
   const Detection board{"whiteboard", 0.9, {300, 0, 340, 1}};
@@ -132,16 +117,17 @@ TEST(Localizer, WeightsAccumulateBetweenResamplings) {
   loc.finish();
   ASSERT_EQ(loc.stats().semantic_updates, 2U);
   // Expected: w_i proportional to p(z1 | x_i) p(z2 | x_i) (the reference kept only p(z2 | x_i)).
-  const SemanticModel model(world().visibility, world().map.levels[0].floor_plan.grid, c.semantic.model);
-  const CameraInfo& cam = world().rig.cameras[0];
-  const SemanticCue c1{world().map.class_index("desk"), detection_cone(cam, desk).center_rad()};
-  const SemanticCue c2{world().map.class_index("whiteboard"), detection_cone(cam, board).center_rad()};
+  const SemanticModel model(office_world().visibility, office_world().map.levels[0].floor_plan.grid,
+                            c.semantic.model);
+  const CameraInfo& cam = office_world().rig.cameras[0];
+  const SemanticCue c1{office_world().map.class_index("desk"), detection_cone(cam, desk).center_rad()};
+  const SemanticCue c2{office_world().map.class_index("whiteboard"), detection_cone(cam, board).center_rad()};
   std::vector<double> expected(before.size());
   double sum = 0.0;
   for (size_t i = 0; i < before.size(); ++i) {
     const Eigen::Vector2i cell =
-        world().map.levels[0].floor_plan.grid.world_to_cell({before.x_m[i], before.y_m[i]});
-    const bool free = world().map.levels[0].floor_plan.grid.is_free(cell.x(), cell.y());
+        office_world().map.levels[0].floor_plan.grid.world_to_cell({before.x_m[i], before.y_m[i]});
+    const bool free = office_world().map.levels[0].floor_plan.grid.is_free(cell.x(), cell.y());
     expected[i] =
         free ? model.likelihood(before.pose(i), {c1}) * model.likelihood(before.pose(i), {c2}) : 0.0;
     sum += expected[i];
@@ -154,7 +140,7 @@ TEST(Localizer, ASemanticFrameCountsOnlyAfterTheRobotMoved) {
   const Detection desk{"desk", 0.9, {200, 0, 260, 1}};
   LocalizerConfig c = config(Method::kSmcl, 300);
   c.initial_pose = InitialPose{{2.0, 4.0, 0.0}, {0.5, 0.5, 0.5}};
-  Localizer loc(world().map, 0, world().rig, c, &world().visibility);
+  Localizer loc(office_world().map, 0, office_world().rig, c, &office_world().visibility);
   loc.process(OdomRecord{0.5, {0.0, 0.0, 0.0}});
   loc.process(DetectionsRecord{1.0, 0, {desk}});
   loc.process(DetectionsRecord{2.0, 0, {desk}});  // not moved: dropped
@@ -170,24 +156,25 @@ TEST(Localizer, ASemanticFrameCountsOnlyAfterTheRobotMoved) {
 RoomClassifier classifier_for(const std::string& category) {
   RoomClassifier c;
   c.k = 1;
-  for (const ObjectClass& oc : world().map.classes) c.classes.push_back(oc.name);
+  for (const ObjectClass& oc : office_world().map.classes) c.classes.push_back(oc.name);
   c.categories = {"office", "kitchen", "reception"};
   RoomClassifier::Sample s;
   s.category =
       static_cast<int>(std::find(c.categories.begin(), c.categories.end(), category) - c.categories.begin());
   s.counts.assign(c.classes.size(), 0.0F);
-  s.counts[static_cast<size_t>(world().map.class_index("sink"))] = 1;
+  s.counts[static_cast<size_t>(office_world().map.class_index("sink"))] = 1;
   c.samples = {s};
   return c;
 }
 
 TEST(Localizer, HierarchicalInitialisationUsesOnlyRoomsOfTheInferredCategory) {
-  const auto records = simulate({{10.0, 6.0}, {10.5, 6.5}}, kPi / 2);  // in the kitchen, sink in view
+  const auto records =
+      simulate_office_route({{10.0, 6.0}, {10.5, 6.5}}, kPi / 2);  // in the kitchen, sink in view
   const RoomClassifier rooms = classifier_for("kitchen");
   LocalizerConfig c = config(Method::kHmcl, 2000);
   c.rooms.frames = 3;
   c.rooms.uniform_fraction = 0.0;  // all in the kitchen; the mixture is the next test's
-  Localizer loc(world().map, 0, world().rig, c, nullptr, &rooms);
+  Localizer loc(office_world().map, 0, office_world().rig, c, nullptr, &rooms);
   bool checked = false;
   loc.on_update = [&](const FilterUpdate&) {
     if (checked) return;
@@ -205,11 +192,11 @@ TEST(Localizer, HierarchicalInitialisationUsesOnlyRoomsOfTheInferredCategory) {
 
 TEST(Localizer, HierarchicalInitialisationKeepsAUniformShare) {
   // Never bet everything on one category: 10 % of the particles anywhere in the free space.
-  const auto records = simulate({{10.0, 6.0}, {10.5, 6.5}}, kPi / 2);
+  const auto records = simulate_office_route({{10.0, 6.0}, {10.5, 6.5}}, kPi / 2);
   const RoomClassifier rooms = classifier_for("kitchen");
   LocalizerConfig c = config(Method::kHmcl, 2000);
   c.rooms.frames = 3;
-  Localizer loc(world().map, 0, world().rig, c, nullptr, &rooms);
+  Localizer loc(office_world().map, 0, office_world().rig, c, nullptr, &rooms);
   std::optional<size_t> in_kitchen;
   loc.on_update = [&](const FilterUpdate&) {
     if (in_kitchen) return;
@@ -227,11 +214,11 @@ TEST(Localizer, HierarchicalInitialisationKeepsAUniformShare) {
 }
 
 TEST(Localizer, FallsBackToUniformWhenTheCategoryHasNoFreeCell) {
-  const auto records = simulate({{10.0, 6.0}, {10.5, 6.5}}, kPi / 2);
+  const auto records = simulate_office_route({{10.0, 6.0}, {10.5, 6.5}}, kPi / 2);
   const RoomClassifier rooms = classifier_for("reception");  // confident, but there is none
   LocalizerConfig c = config(Method::kHmcl, 500);
   c.rooms.frames = 2;
-  Localizer loc(world().map, 0, world().rig, c, nullptr, &rooms);
+  Localizer loc(office_world().map, 0, office_world().rig, c, nullptr, &rooms);
   for (const LogRecord& r : records) loc.process(r);
   EXPECT_TRUE(loc.initialized());
   EXPECT_NE(loc.stats().initialization.find("no free cell"), std::string::npos) << loc.stats().initialization;
@@ -241,7 +228,7 @@ TEST(Localizer, InitialisesAfterTheWaitWithoutDetections) {
   const RoomClassifier rooms = classifier_for("kitchen");
   LocalizerConfig c = config(Method::kHmcl, 100);
   c.rooms.max_wait_s = 2.0;
-  Localizer loc(world().map, 0, world().rig, c, nullptr, &rooms);
+  Localizer loc(office_world().map, 0, office_world().rig, c, nullptr, &rooms);
   loc.process(OdomRecord{0.0, {}});
   EXPECT_FALSE(loc.initialized());
   loc.process(OdomRecord{2.5, {}});
@@ -250,16 +237,19 @@ TEST(Localizer, InitialisesAfterTheWaitWithoutDetections) {
 }
 
 TEST(Localizer, MissingModelsAreErrors) {
-  EXPECT_THROW(Localizer(world().map, 0, world().rig, config(Method::kSmcl, 10)), std::exception);
-  EXPECT_THROW(Localizer(world().map, 0, world().rig, config(Method::kHmcl, 10)), std::exception);
-  EXPECT_THROW(Localizer(world().map, 3, world().rig, config(Method::kMcl, 10)), std::exception);
+  EXPECT_THROW(Localizer(office_world().map, 0, office_world().rig, config(Method::kSmcl, 10)),
+               std::exception);
+  EXPECT_THROW(Localizer(office_world().map, 0, office_world().rig, config(Method::kHmcl, 10)),
+               std::exception);
+  EXPECT_THROW(Localizer(office_world().map, 3, office_world().rig, config(Method::kMcl, 10)),
+               std::exception);
 }
 
 TEST(Localizer, KidnappedRobotRecovers) {
   // Tracking starts in the corridor, but the robot is in office B: augmented MCL injects
   // particles when the LiDAR likelihood drops, and the semantic cues pick the right room.
-  const auto records =
-      simulate({{6.0, 4.0}, {6.0, 5.5}, {5.0, 5.5}, {5.0, 3.5}, {6.5, 3.5}, {6.5, 5.5}}, kPi / 2);
+  const auto records = simulate_office_route(
+      {{6.0, 4.0}, {6.0, 5.5}, {5.0, 5.5}, {5.0, 3.5}, {6.5, 3.5}, {6.5, 5.5}}, kPi / 2);
   // 10,000 particles (the paper's count): with the defaults fitted to real runs (issue 17),
   // 3,000 and 6,000 settle in the congruent office A, 4 m off (seed 3). Recovery is a matter
   // of chance, so over seeds: measured, seeds 1, 3 and 4 end within 1.2 cm of the truth, seed 2
@@ -269,7 +259,7 @@ TEST(Localizer, KidnappedRobotRecovers) {
     LocalizerConfig c = config(Method::kSmcl, 10000);
     c.seed = seed;
     c.initial_pose = InitialPose{{10.0, 1.0, 0.0}, {0.1, 0.1, 0.05}};
-    Localizer loc(world().map, 0, world().rig, c, &world().visibility);
+    Localizer loc(office_world().map, 0, office_world().rig, c, &office_world().visibility);
     const Replay r = run(loc, records);
     EXPECT_GT(loc.stats().injected_particles, 0U) << "seed " << seed;
     recovered += position_error(r, r.estimates.size() - 1) < 0.3 ? "+" : "-";

@@ -13,25 +13,10 @@
 namespace floorcue {
 namespace {
 
-struct World {
-  SemanticMap map = test::make_office_map(0.1);
-  BearingMasks visibility = test::brute_force_visibility(map);
-  LogHeader rig = test::youbot_rig(181);
-};
+using test::office_world;
+using test::simulate_office_route;
 
-const World& world() {
-  static const World w;
-  return w;
-}
-
-const OccupancyGrid& grid() { return world().map.levels[0].floor_plan.grid; }
-
-std::vector<LogRecord> simulate(const std::vector<Point2>& waypoints, double start_yaw) {
-  std::vector<LogRecord> out;
-  const auto traj = test::route_trajectory(waypoints, start_yaw, 0.5, 1.0, 20.0);
-  test::simulate_log(world().map, world().rig, traj, {}, [&](const LogRecord& r) { out.push_back(r); });
-  return out;
-}
+const OccupancyGrid& grid() { return office_world().map.levels[0].floor_plan.grid; }
 
 bool in_free_cell(const ParticleSet& p, size_t i) {
   const Eigen::Vector2i c = grid().world_to_cell({p.x_m[i], p.y_m[i]});
@@ -58,14 +43,15 @@ Pose2 spread(const ParticleSet& p) {
 
 TEST(LocalizerKld, ManyParticlesWhileGlobalFewWhileTrackingAndTheStatsSayHowMany) {
   // Global smcl in office B (the semantic cues pick it over the congruent office A).
-  const auto records = simulate({{6.0, 4.0}, {6.0, 5.5}, {5.0, 5.5}, {5.0, 3.5}}, std::numbers::pi / 2);
+  const auto records =
+      simulate_office_route({{6.0, 4.0}, {6.0, 5.5}, {5.0, 5.5}, {5.0, 3.5}}, std::numbers::pi / 2);
   LocalizerConfig c;
   c.method = Method::kSmcl;
   c.particles = 5000;
   c.seed = 3;
   c.resampling.kld.enabled = true;
   c.resampling.kld.min_particles = 300;
-  Localizer loc(world().map, 0, world().rig, c, &world().visibility);
+  Localizer loc(office_world().map, 0, office_world().rig, c, &office_world().visibility);
   std::vector<size_t> sizes;  // the set's size after each correction, counted here
   loc.on_update = [&](const FilterUpdate&) { sizes.push_back(loc.particles().size()); };
   Pose2 truth;
@@ -93,12 +79,12 @@ TEST(LocalizerKld, ManyParticlesWhileGlobalFewWhileTrackingAndTheStatsSayHowMany
 }
 
 TEST(LocalizerKld, WithoutKldEveryCorrectionKeepsTheConfiguredCount) {
-  const auto records = simulate({{1.0, 1.0}, {3.0, 1.0}}, 0.0);
+  const auto records = simulate_office_route({{1.0, 1.0}, {3.0, 1.0}}, 0.0);
   LocalizerConfig c;
   c.method = Method::kMcl;
   c.particles = 700;
   c.initial_pose = InitialPose{{1.0, 1.0, 0.0}, {0.1, 0.1, 0.05}};
-  Localizer loc(world().map, 0, world().rig, c);
+  Localizer loc(office_world().map, 0, office_world().rig, c);
   for (const LogRecord& r : records) loc.process(r);
   loc.finish();
   const LocalizerStats& s = loc.stats();
@@ -113,12 +99,12 @@ TEST(Localizer, RestartsGloballyWhenEveryParticleHasWeightZero) {
   // docs/localizer.md: every particle outside the building, in unknown cells (free_space_only
   // gives each weight 0 at the first correction), so the filter starts over uniformly in the
   // free space.
-  const auto records = simulate({{1.0, 1.0}, {2.0, 1.0}}, 0.0);
+  const auto records = simulate_office_route({{1.0, 1.0}, {2.0, 1.0}}, 0.0);
   LocalizerConfig c;
   c.method = Method::kMcl;
   c.particles = 2000;
   c.initial_pose = InitialPose{{3.05, -0.25, 0.0}, {0.005, 0.005, 0.01}};
-  Localizer loc(world().map, 0, world().rig, c);
+  Localizer loc(office_world().map, 0, office_world().rig, c);
   for (size_t i = 0; i < loc.particles().size(); ++i) ASSERT_FALSE(in_free_cell(loc.particles(), i)) << i;
   bool checked = false;
   loc.on_update = [&](const FilterUpdate&) {
@@ -144,12 +130,12 @@ TEST(Localizer, RestartsGloballyWhenEveryParticleHasWeightZero) {
 }
 
 TEST(Localizer, NoRestartWhileSomeParticleHasAWeight) {
-  const auto records = simulate({{1.0, 1.0}, {2.0, 1.0}}, 0.0);
+  const auto records = simulate_office_route({{1.0, 1.0}, {2.0, 1.0}}, 0.0);
   LocalizerConfig c;
   c.method = Method::kMcl;
   c.particles = 500;
   c.initial_pose = InitialPose{{1.0, 1.0, 0.0}, {0.1, 0.1, 0.05}};
-  Localizer loc(world().map, 0, world().rig, c);
+  Localizer loc(office_world().map, 0, office_world().rig, c);
   for (const LogRecord& r : records) loc.process(r);
   loc.finish();
   EXPECT_GT(loc.stats().lidar_updates, 3U);
@@ -164,7 +150,7 @@ Pose2 spread_after_odometry(double hz, uint64_t seed) {
   c.particles = 6000;
   c.seed = seed;
   c.initial_pose = InitialPose{{1.0, 1.0, 0.0}, {1e-9, 1e-9, 1e-9}};
-  Localizer loc(world().map, 0, world().rig, c);
+  Localizer loc(office_world().map, 0, office_world().rig, c);
   // 0.12 m/s and 0.11 rad/s: every odometry step, even at 10 Hz, is well below a noise chunk
   // (d_xy = 0.1 m, d_theta = 0.03 rad), so the chunks are the same size at every rate.
   const auto traj = test::route_trajectory({{1.0, 1.0}, {4.0, 1.0}, {4.0, 1.5}}, 0.0, 0.12, 0.11, hz);
