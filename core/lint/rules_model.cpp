@@ -15,7 +15,7 @@ FindingPlace object_place(size_t l, size_t o, const Object& obj) {
   return {static_cast<int>(l), std::nullopt, obj.id, object_pointer(l, o), obj.rect.normalized().center()};
 }
 
-FindingPlace room_place(size_t l, size_t r, const Room& room) {
+FindingPlace room_place_of(size_t l, size_t r, const Room& room) {
   std::optional<Point2> at;
   if (!room.region.empty()) at = bounding_box(room.region).center();
   return {static_cast<int>(l), room.id, std::nullopt, room_pointer(l, r), at};
@@ -38,7 +38,7 @@ void check_references(const SemanticMap& map, FindingSink& sink) {
       sink.add(rule::kUnknownCategory,
                "room " + std::to_string(room.id) + " has category " + quoted(room.category) +
                    ", which the category list does not define",
-               room_place(l, r, room));
+               room_place_of(l, r, room));
     }
   }
 }
@@ -55,7 +55,7 @@ void check_duplicate_ids(const SemanticMap& map, FindingSink& sink) {
       sink.add(rule::kDuplicateId,
                "room id " + std::to_string(room.id) + " is already used by another room (level " +
                    map.levels[it->second.first].id + ")",
-               room_place(l, r, room));
+               room_place_of(l, r, room));
     }
     for (size_t o = 0; o < level.objects.size(); ++o) {
       const Object& obj = level.objects[o];
