@@ -39,14 +39,22 @@ BeamEndModel::BeamEndModel(const OccupancyGrid& grid, BeamEndConfig config)
   cost_.back() = cost_of(config_.r_max_m);
 }
 
-double BeamEndModel::beam_likelihood(double x_m, double y_m) const {
+float BeamEndModel::cost_at(double x_m, double y_m) const {
   const int col = static_cast<int>(std::floor((x_m - origin_x_m_) * cells_per_m_));
   const int row = static_cast<int>(std::floor((y_m - origin_y_m_) * cells_per_m_));
   const bool inside = col >= 0 && row >= 0 && col < width_ && row < height_;
   const size_t idx = inside
                          ? static_cast<size_t>(row) * static_cast<size_t>(width_) + static_cast<size_t>(col)
                          : cost_.size() - 1;
-  return norm_ * std::exp(-static_cast<double>(cost_[idx]));
+  return cost_[idx];
+}
+
+double BeamEndModel::beam_likelihood(double x_m, double y_m) const {
+  return norm_ * std::exp(-static_cast<double>(cost_at(x_m, y_m)));
+}
+
+double BeamEndModel::truncated_distance_m(double x_m, double y_m) const {
+  return std::sqrt(2.0 * static_cast<double>(cost_at(x_m, y_m))) * config_.sigma_obs_m;
 }
 
 double BeamEndModel::likelihood(const Pose2& pose, const BeamEnds& ends) const {

@@ -35,6 +35,8 @@ class BeamEndModel {
 
   // Eq. (1) for one beam end point in the map frame.
   [[nodiscard]] double beam_likelihood(double x_m, double y_m) const;
+  // min(edt, r_max) at a beam end point in the map frame, metres (r_max outside the map).
+  [[nodiscard]] double truncated_distance_m(double x_m, double y_m) const;
   // Eq. (1) + (6) for a scan (end points in base) seen from `pose`; 1 for an empty scan.
   [[nodiscard]] double likelihood(const Pose2& pose, const BeamEnds& ends) const;
   // weight[i] *= likelihood(pose i) for particles [begin, end).
@@ -55,6 +57,7 @@ class BeamEndModel {
   // min(edt, r_max)^2 / (2 sigma^2) per cell, rows from the BOTTOM (row = floor((y - oy) /
   // res)), plus one last entry for "outside the map".
   std::vector<float> cost_;
+  [[nodiscard]] float cost_at(double x_m, double y_m) const;
 };
 
 }  // namespace floorcue
