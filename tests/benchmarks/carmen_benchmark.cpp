@@ -4,9 +4,12 @@
 //
 //   carmen_benchmark [--config localizer.json] [--particles N] [--global-particles N]
 //                    [--seeds K] [--runs csail,fhw,...] [--skip-global] [--data DIR]
+//   carmen_benchmark --calibrate [--config base.json] [--runs ...] [--data DIR]
 //
 // Prints one table row per run and mode: success, ATE, time lost after convergence,
-// convergence time, particles used (KLD-sampling) and wall time.
+// convergence time, particles used (KLD-sampling) and wall time. With --calibrate (issue 26):
+// per run, `floorcue calibrate`'s procedure on the whole run (then tracking the whole run) and
+// on its first half (then tracking the second half), against the base config (the defaults).
 #include <unistd.h>
 
 #include <chrono>
@@ -18,11 +21,13 @@
 #include <vector>
 
 #include "core/common/error.hpp"
+#include "core/eval/calibration.hpp"
 #include "core/eval/runner.hpp"
 #include "core/localization/localization_map.hpp"
 #include "core/localization/localizer.hpp"
 #include "core/localization/replay.hpp"
 #include "core/log/log_reader.hpp"
+#include "core/log/log_span.hpp"
 #include "core/log/tum_trajectory.hpp"
 
 namespace fs = std::filesystem;
@@ -37,6 +42,7 @@ struct Args {
   size_t global_particles = 20000;
   int seeds = 1;
   bool skip_global = false;
+  bool calibrate = false;
   std::vector<std::string> runs = {"csail", "freiburg-101", "fhw", "edmonton", "belgioioso"};
 };
 
@@ -56,6 +62,8 @@ Args parse_args(int argc, char** argv) {
       a.global_particles = std::stoul(value());
     } else if (arg == "--seeds") {
       a.seeds = std::stoi(value());
+    } else if (arg == "--calibrate") {
+      a.calibrate = true;
     } else if (arg == "--skip-global") {
       a.skip_global = true;
     } else if (arg == "--data") {
@@ -67,7 +75,7 @@ Args parse_args(int argc, char** argv) {
     } else {
       throw Error("unknown argument " + arg +
                   " (carmen_benchmark [--config F] [--particles N] [--global-particles N] [--seeds K] "
-                  "[--runs a,b] [--skip-global] [--data DIR])");
+                  "[--runs a,b] [--skip-global] [--calibrate] [--data DIR])");
     }
   }
   return a;
@@ -94,6 +102,32 @@ Row run_one(const SemanticMap& map, const fs::path& log, LocalizerConfig config,
   return row;
 }
 
+std::string score(const TrackingScore& t) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3f | %.1f", t.ate_m, 100 * t.lost);
+  return buf;
+}
+
+// One row: the base config against `floorcue calibrate`'s on the same log.
+void calibrate_row(const std::string& run, const char* part, const SemanticMap& map, const fs::path& map_path,
+                   const fs::path& fit_on, const fs::path& track_on, const LocalizerConfig& base,
+                   const fs::path& tmp) {
+  const TrackingSettings t;
+  const auto t0 = std::chrono::steady_clock::now();
+  const CalibrationReport r = calibrate_by_tracking(map, map_path, {fit_on}, base, t, tmp / "scratch");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const TrackingScore before = fit_on == track_on ? r.base : track_logs(map, map_path, {track_on}, base, t);
+  const TrackingScore after = track_logs(map, map_path, {track_on}, r.config, t);
+  std::string kept = r.kept_base_motion && r.kept_base_sigma ? "both (exit 1)"
+                     : r.kept_base_motion                    ? "motion"
+                     : r.kept_base_sigma                     ? "sigma"
+                                                             : "-";
+  std::printf("| %s | %s | %s | %s | x%g | x%g | %.4f | %s | %.1f |\n", run.c_str(), part, score(before).c_str(),
+              score(after).c_str(), r.alpha_factor, r.sigma_factor, r.config.lidar.beam_end.sigma_obs_m,
+              kept.c_str(), wall);
+  std::fflush(stdout);
+}
+
 std::string opt(const std::optional<double>& v, int decimals) {
   if (!v) return "-";
   char buf[32];
@@ -113,6 +147,26 @@ int main(int argc, char** argv) {
     const LocalizerConfig base = a.config.empty() ? LocalizerConfig{} : load_localizer_config(a.config);
     const fs::path tmp = fs::temp_directory_path() / ("floorcue-carmen-" + std::to_string(::getpid()));
     fs::create_directories(tmp);
+    if (a.calibrate) {
+      std::printf(
+          "| run | calibrated on, tracked on | base: ATE m | lost %% | calibrated: ATE m | lost %% | alphas | sigma "
+          "| sigma_obs_m | kept from base | calibrate wall s |\n");
+      std::printf("|---|---|---:|---:|---:|---:|---|---|---:|---|---:|\n");
+      for (const std::string& run : a.runs) {
+        const fs::path dir = a.data / run;
+        const SemanticMap map = semantic_map_from_map_server(dir / "map.yaml");
+        const LogTruth truth = read_log_truth(dir / "log.jsonl.gz");
+        const double mid = 0.5 * (truth.span.start_s + truth.span.end_s);
+        (void)write_log_span(dir / "log.jsonl.gz", truth.span.start_s, mid, tmp / "first.jsonl");
+        (void)write_log_span(dir / "log.jsonl.gz", mid, truth.span.end_s + 1.0, tmp / "second.jsonl");
+        calibrate_row(run, "whole, whole", map, dir / "map.yaml", dir / "log.jsonl.gz", dir / "log.jsonl.gz", base,
+                      tmp);
+        calibrate_row(run, "first half, second half", map, dir / "map.yaml", tmp / "first.jsonl",
+                      tmp / "second.jsonl", base, tmp);
+      }
+      fs::remove_all(tmp);
+      return 0;
+    }
     std::printf(
         "| run | mode | seed | success | ATE m | lost %% | convergence s | particles min/mean/max | wall s "
         "|\n");

@@ -1,12 +1,13 @@
 // Issue 17: the localizer on logs floorcue did not make. Five real robot runs (../shared/data/
 // carmen: raw wheel odometry, real LiDAR, SLAM ground truth), tracked from the first
 // ground-truth pose with the default configuration, must succeed (lost at most 1 % of the
-// time, Sec. IV-B) with ATE <= 0.12 m. And calibrating on the first half of a run must track
-// the second half at least as well as the defaults do.
+// time, Sec. IV-B) with ATE <= 0.12 m. Issue 26: calibrating (on the whole run, or on its first
+// half for the second) must never track worse than the defaults.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "core/common/json_text.hpp"
 #include "core/eval/calibration.hpp"
 #include "core/eval/log_truth.hpp"
 #include "core/eval/metrics.hpp"
@@ -14,7 +15,7 @@
 #include "core/localization/localization_map.hpp"
 #include "core/localization/localizer.hpp"
 #include "core/log/log_reader.hpp"
-#include "core/log/log_writer.hpp"
+#include "core/log/log_span.hpp"
 #include "core/log/tum_trajectory.hpp"
 #include "tests/support/test_support.hpp"
 
@@ -25,20 +26,13 @@ const char* const kRuns[] = {"csail", "freiburg-101", "fhw", "edmonton", "belgio
 
 std::filesystem::path run_dir(const std::string& run) { return test::shared_data_dir() / "carmen" / run; }
 
-EvaluatedRun track(const SemanticMap& map, const std::filesystem::path& map_path,
-                   const std::filesystem::path& log, const LocalizerConfig& config,
-                   const std::filesystem::path& runs_dir) {
-  EvaluationOptions o;
-  o.methods = {Method::kMcl};
-  o.runs = 1;
-  o.localizer = config;
-  o.localizer.particles = 2000;
-  o.localizer.seed = 1;
-  o.threads = 1;
-  o.track_std = Pose2{0.2, 0.2, 0.1};
-  o.runs_dir = runs_dir;
-  const EvaluationResult r = run_evaluation(map, map_path, {log}, o);
-  return r.results.front();
+// Tracking as floorcue calibrate and the table of docs/localizer.md do it: mcl from the first
+// ground-truth pose (std 0.2 m, 0.2 m, 0.1 rad), 2000 particles, seed 1.
+TrackingScore track(const SemanticMap& map, const std::filesystem::path& map_path, const std::filesystem::path& log,
+                    const LocalizerConfig& config) {
+  TrackingSettings t;
+  t.threads = 1;
+  return track_logs(map, map_path, {log}, config, t);
 }
 
 class CarmenRun : public ::testing::TestWithParam<const char*> {};
@@ -47,28 +41,33 @@ TEST_P(CarmenRun, TracksWithTheDefaultConfiguration) {
   FLOORCUE_REQUIRE_SHARED_DATA("carmen");
   const std::filesystem::path dir = run_dir(GetParam());
   const SemanticMap map = semantic_map_from_map_server(dir / "map.yaml");
+  const TrackingScore run = track(map, dir / "map.yaml", dir / "log.jsonl.gz", LocalizerConfig{});
+  ASSERT_TRUE(std::isfinite(run.ate_m)) << GetParam() << " never converged";
+  EXPECT_EQ(run.success, 1) << GetParam() << ": lost " << 100 * run.lost << " % of the time";
+  EXPECT_LE(run.ate_m, 0.12) << GetParam();
+}
+
+// Issue 26: calibrating never makes tracking worse. On fhw the maximum-likelihood config of
+// the old calibrate tracked at 0.341 m where the defaults track at 0.082 m. The config that
+// `floorcue calibrate` writes (here: read back from its JSON), calibrated on the whole run,
+// tracks that run with an ATE within 5 mm of the defaults' or better, and succeeds where they do.
+TEST_P(CarmenRun, CalibratedOnTheWholeRunNeverTracksWorse) {
+  FLOORCUE_REQUIRE_SHARED_DATA("carmen");
+  const std::filesystem::path dir = run_dir(GetParam());
+  const SemanticMap map = semantic_map_from_map_server(dir / "map.yaml");
   test::TempDir tmp;
-  const EvaluatedRun run =
-      track(map, dir / "map.yaml", dir / "log.jsonl.gz", LocalizerConfig{}, tmp / "runs");
-  ASSERT_TRUE(run.metrics.ate_m) << GetParam() << " never converged";
-  EXPECT_TRUE(run.metrics.success) << GetParam() << ": lost " << 100 * run.metrics.diverged_fraction
-                                   << " % of the time";
-  EXPECT_LE(*run.metrics.ate_m, 0.12) << GetParam();
+  TrackingSettings t;
+  const CalibrationReport report =
+      calibrate_by_tracking(map, dir / "map.yaml", {dir / "log.jsonl.gz"}, LocalizerConfig{}, t, tmp / "scratch");
+  const LocalizerConfig written = parse_localizer_config(dump_canonical(to_json(report.config)), "localizer.json");
+  const TrackingScore defaults = track(map, dir / "map.yaml", dir / "log.jsonl.gz", LocalizerConfig{});
+  const TrackingScore calibrated = track(map, dir / "map.yaml", dir / "log.jsonl.gz", written);
+  EXPECT_GE(calibrated.success, defaults.success) << GetParam();
+  EXPECT_LE(calibrated.ate_m, defaults.ate_m + 0.005) << GetParam();
 }
 
-// The log's records from `from_s` (inclusive) to `to_s` (exclusive), with its header.
-std::filesystem::path slice(const std::filesystem::path& log, double from_s, double to_s,
-                            const std::filesystem::path& out) {
-  LogReader reader(log);
-  LogWriter writer(out, reader.header());
-  while (const std::optional<LogRecord> r = reader.next()) {
-    const double t = record_time_s(*r);
-    if (t >= from_s && t < to_s) writer.write(*r);
-  }
-  writer.close();
-  return out;
-}
-
+// Calibrated on the first half of a run, the second half tracks as well as with the defaults:
+// successful where they are, and an ATE within 5 mm of theirs or better.
 TEST_P(CarmenRun, CalibratedOnTheFirstHalfTracksTheSecondAtLeastAsWell) {
   FLOORCUE_REQUIRE_SHARED_DATA("carmen");
   const std::filesystem::path dir = run_dir(GetParam());
@@ -76,22 +75,18 @@ TEST_P(CarmenRun, CalibratedOnTheFirstHalfTracksTheSecondAtLeastAsWell) {
   test::TempDir tmp;
   const LogTruth truth = read_log_truth(dir / "log.jsonl.gz");
   const double mid = 0.5 * (truth.span.start_s + truth.span.end_s);
-  const auto first = slice(dir / "log.jsonl.gz", truth.span.start_s, mid, tmp / "first.jsonl");
-  const auto second = slice(dir / "log.jsonl.gz", mid, truth.span.end_s + 1.0, tmp / "second.jsonl");
+  const auto first = tmp / "first.jsonl";
+  const auto second = tmp / "second.jsonl";
+  (void)write_log_span(dir / "log.jsonl.gz", truth.span.start_s, mid, first);
+  (void)write_log_span(dir / "log.jsonl.gz", mid, truth.span.end_s + 1.0, second);
   const LocalizerConfig defaults;
-  const CalibrationResult fit = calibrate(collect_calibration_data(map, 0, {first}, defaults), defaults);
-  const LocalizerConfig calibrated = calibrated_config(defaults, fit);
-  const EvaluatedRun with_defaults = track(map, dir / "map.yaml", second, defaults, tmp / "defaults");
-  const EvaluatedRun with_fit = track(map, dir / "map.yaml", second, calibrated, tmp / "calibrated");
-  ASSERT_TRUE(with_fit.metrics.ate_m) << GetParam() << ": the calibrated filter never converged";
-  // At least as well: successful when the defaults are, and an ATE within 1.5 cm of theirs
-  // (fhw's calibrated second half is 1.2 cm worse: 0.083 m against 0.071 m).
-  if (with_defaults.metrics.success) {
-    EXPECT_TRUE(with_fit.metrics.success) << GetParam();
-  }
-  if (with_defaults.metrics.ate_m) {
-    EXPECT_LE(*with_fit.metrics.ate_m, *with_defaults.metrics.ate_m + 0.015) << GetParam();
-  }
+  TrackingSettings t;
+  const CalibrationReport report = calibrate_by_tracking(map, dir / "map.yaml", {first}, defaults, t, tmp / "scratch");
+  const TrackingScore with_defaults = track(map, dir / "map.yaml", second, defaults);
+  const TrackingScore with_fit = track(map, dir / "map.yaml", second, report.config);
+  ASSERT_TRUE(std::isfinite(with_fit.ate_m)) << GetParam() << ": the calibrated filter never converged";
+  EXPECT_GE(with_fit.success, with_defaults.success) << GetParam();
+  EXPECT_LE(with_fit.ate_m, with_defaults.ate_m + 0.005) << GetParam();
 }
 
 // README, Status: "localizes globally on five real robot runs". mcl from a uniform start over
