@@ -6,15 +6,6 @@
 
 namespace floorcue {
 
-namespace {
-
-// Cell index of a coordinate given in cells plus one: floor(x) for x >= -1, and some negative
-// number for x < -1, so it is negative exactly when x is. One truncation, no compare (the
-// reweight loop adds the one to the particle's position once).
-inline int cell_of_shifted(float x_plus_one) { return static_cast<int>(x_plus_one) - 1; }
-
-}  // namespace
-
 BeamEndModel::BeamEndModel(const OccupancyGrid& grid, BeamEndConfig config)
     : config_(config),
       edt_(DistanceField::build(grid, config.obstacles)),
@@ -67,8 +58,13 @@ double BeamEndModel::likelihood(const Pose2& pose, const BeamEnds& ends) const {
 }
 
 void BeamEndModel::reweight(ParticleSet& particles, size_t begin, size_t end, const BeamEnds& ends) const {
+  reweight(particles, begin, end, ends, active_simd_path());
+}
+
+void BeamEndModel::reweight(ParticleSet& particles, size_t begin, size_t end, const BeamEnds& ends,
+                            SimdPath path) const {
   const size_t k_beams = ends.size();
-  if (k_beams == 0) return;
+  if (k_beams == 0 || begin >= end) return;
   // Beam end points in cells, so that the inner loop is two multiply-adds and a lookup.
   std::vector<float> bx(k_beams);
   std::vector<float> by(k_beams);
@@ -77,26 +73,17 @@ void BeamEndModel::reweight(ParticleSet& particles, size_t begin, size_t end, co
     bx[k] = ends.x_m[k] * scale;
     by[k] = ends.y_m[k] * scale;
   }
-  const float* cost = cost_.data();
-  const auto outside = static_cast<unsigned>(cost_.size() - 1);
-  const auto w = static_cast<unsigned>(width_);
-  const auto h = static_cast<unsigned>(height_);
+  BeamEndKernelInput in;
+  in.bx = bx.data(), in.by = by.data(), in.beams = k_beams;
+  in.x_m = particles.x_m.data(), in.y_m = particles.y_m.data(), in.yaw_rad = particles.yaw_rad.data();
+  in.origin_x_m = origin_x_m_, in.origin_y_m = origin_y_m_, in.cells_per_m = cells_per_m_;
+  in.cost = cost_.data();
+  in.width = static_cast<unsigned>(width_), in.height = static_cast<unsigned>(height_);
+  std::vector<float> sums(end - begin);
+  beam_end_sums(in, begin, end, sums.data(), path);
   const double inv_k = 1.0 / static_cast<double>(k_beams);
-  for (size_t i = begin; i < end; ++i) {
-    const auto c = static_cast<float>(std::cos(particles.yaw_rad[i]));
-    const auto s = static_cast<float>(std::sin(particles.yaw_rad[i]));
-    const auto gx = static_cast<float>((particles.x_m[i] - origin_x_m_) * cells_per_m_ + 1.0);
-    const auto gy = static_cast<float>((particles.y_m[i] - origin_y_m_) * cells_per_m_ + 1.0);
-    float sum = 0.0F;
-    for (size_t k = 0; k < k_beams; ++k) {
-      const auto col = static_cast<unsigned>(cell_of_shifted(gx + c * bx[k] - s * by[k]));
-      const auto row = static_cast<unsigned>(cell_of_shifted(gy + s * bx[k] + c * by[k]));
-      // Negative indices wrap to huge unsigned values, so one comparison per axis suffices.
-      const unsigned idx = (col < w && row < h) ? row * w + col : outside;
-      sum += cost[idx];
-    }
-    particles.weight[i] *= norm_ * std::exp(-static_cast<double>(sum) * inv_k);
-  }
+  for (size_t i = begin; i < end; ++i)
+    particles.weight[i] *= norm_ * std::exp(-static_cast<double>(sums[i - begin]) * inv_k);
 }
 
 }  // namespace floorcue

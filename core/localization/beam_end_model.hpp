@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/localization/beam_end_kernels.hpp"
 #include "core/localization/distance_field.hpp"
 #include "core/localization/lidar_scan.hpp"
 #include "core/localization/particle_set.hpp"
@@ -41,6 +42,9 @@ class BeamEndModel {
   [[nodiscard]] double likelihood(const Pose2& pose, const BeamEnds& ends) const;
   // weight[i] *= likelihood(pose i) for particles [begin, end).
   void reweight(ParticleSet& particles, size_t begin, size_t end, const BeamEnds& ends) const;
+  // The same with the given kernel (core/localization/beam_end_kernels.hpp): the same bits on
+  // every path. The one above uses active_simd_path().
+  void reweight(ParticleSet& particles, size_t begin, size_t end, const BeamEnds& ends, SimdPath path) const;
 
   [[nodiscard]] const DistanceField& distance_field() const { return edt_; }
   [[nodiscard]] const BeamEndConfig& config() const { return config_; }
