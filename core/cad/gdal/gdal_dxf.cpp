@@ -12,6 +12,8 @@
 #include <set>
 #include <sstream>
 
+#include <cpl_conv.h>
+
 #include "core/cad/dxf_header.hpp"
 #include "core/cad/gdal/gdal_reader.hpp"
 #include "core/cad/gdal/gdal_support.hpp"
@@ -78,9 +80,16 @@ struct WrittenEntities {
   std::vector<CadLayerInfo> layers;
 };
 
+// DXF_ENCODING for GDAL: UTF-8 for R2007 and later (dxf_header.hpp), unless the user set one;
+// nullptr leaves GDAL to $DWGCODEPAGE.
+const char* dxf_encoding(const std::filesystem::path& path) {
+  if (CPLGetConfigOption("DXF_ENCODING", nullptr) != nullptr) return CPLGetConfigOption("DXF_ENCODING", nullptr);
+  return dxf_text_is_utf8(path) ? "UTF-8" : nullptr;
+}
+
 // Pass 2: INSERTs, annotations and layer statistics.
 WrittenEntities read_written(const std::filesystem::path& path) {
-  ScopedConfig config({{"DXF_INLINE_BLOCKS", "FALSE"}});
+  ScopedConfig config({{"DXF_INLINE_BLOCKS", "FALSE"}, {"DXF_ENCODING", dxf_encoding(path)}});
   DatasetPtr ds = open_vector(path, "DXF", "DXF drawing");
   WrittenEntities out;
   std::map<std::string, std::pair<std::string, CadEntityType>> first_of_handle;  // layer, type
@@ -125,6 +134,7 @@ WrittenEntities read_written(const std::filesystem::path& path) {
 // Pass 1: all geometry with blocks inlined.
 void read_inlined(const std::filesystem::path& path, const WrittenEntities& written, CadDrawing& drawing) {
   ScopedConfig config({{"DXF_INLINE_BLOCKS", "TRUE"},
+                       {"DXF_ENCODING", dxf_encoding(path)},
                        {"DXF_MERGE_BLOCK_GEOMETRIES", "FALSE"},
                        {"DXF_INCLUDE_RAW_CODE_VALUES", "TRUE"}});
   DatasetPtr ds = open_vector(path, "DXF", "DXF drawing");
