@@ -1,6 +1,5 @@
 // floorcue cad layers|import|reimport: semantic maps from CAD drawings (docs/cad-import.md).
 
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -43,8 +42,19 @@ void print_summary(const CadImportSummary& s, std::ostream& out) {
   out << "units " << s.units << " (" << s.units_source << "), " << s.wall_entities << " wall entities, "
       << s.rooms << " rooms (" << s.named_rooms << " named from " << s.label_count << " labels), " << s.doors
       << " doors";
+  if (s.door_swings > 0) out << " (" << s.door_swings << " drawn as swings)";
   if (s.doors_not_in_gap > 0) out << " (" << s.doors_not_in_gap << " not in a wall opening)";
-  out << ", " << s.fixtures << " fixtures\n";
+  out << ", " << s.fixtures << " fixtures";
+  if (s.rooms_with_area > 0) out << ", " << s.rooms_with_area << " room areas";
+  if (s.layers_guessed) out << "; layer roles guessed";
+  out << "\n";
+}
+
+// `text` left-aligned in `width` characters (UTF-8 aware: "Døre" is four characters).
+std::string padded(const std::string& text, size_t width) {
+  size_t chars = 0;
+  for (const char c : text) chars += (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+  return text + std::string(chars < width ? width - chars : 1, ' ');
 }
 
 void write_preview(const SemanticMap& map, const std::string& path) {
@@ -56,21 +66,37 @@ void write_preview(const SemanticMap& map, const std::string& path) {
 int run_layers(const CadCmdOptions& o) {
   const CadImportOptions options = import_options_from_flags(o.flags, CadImportOptions{});
   const CadDrawing drawing = read_cad_drawing(o.input);
-  const nlohmann::ordered_json j = layers_json(drawing, options.layers);
+  const nlohmann::ordered_json j = layers_json(drawing, options.layers, options.guess_layers);
   if (o.json) {
     std::cout << j.dump(2) << "\n";
     return kExitOk;
   }
   std::cout << "drawing: " << o.input << " (" << drawing.format << ", $INSUNITS "
             << (drawing.insunits ? std::to_string(*drawing.insunits) : std::string("none")) << ")\n";
-  std::cout << std::left << std::setw(28) << "layer" << std::setw(9) << "role" << std::setw(8) << "count"
-            << "entities\n";
+  const bool guessed = j["roles_from"] == "guess";
+  if (guessed) {
+    std::cout << "roles: guessed from the layers' names and contents (no linework on a layer the wall "
+                 "patterns match)\n";
+  }
+  std::cout << padded("layer", 28) << padded("role", 13) << padded("count", 8) << padded("entities", 40) << "why\n";
+  std::string other_guesses;
   for (const auto& l : j["layers"]) {
     std::string kinds;
     for (const auto& [type, n] : l["entities"].items())
       kinds += (kinds.empty() ? "" : ", ") + type + " " + n.dump();
-    std::cout << std::left << std::setw(28) << l["name"].get<std::string>() << std::setw(9)
-              << l["role"].get<std::string>() << std::setw(8) << l["count"].get<int>() << kinds << "\n";
+    const std::string role = l["role"].get<std::string>() + (l["doors_too"].get<bool>() ? "+doors" : "");
+    std::cout << padded(l["name"].get<std::string>(), 28) << padded(role, 13)
+              << padded(std::to_string(l["count"].get<int>()), 8) << padded(kinds, 40) << l["why"].get<std::string>()
+              << "\n";
+    if (!guessed && l.contains("guess") &&
+        (l["guess"]["role"] != l["role"] || l["guess"]["doors_too"] != l["doors_too"])) {
+      other_guesses += "  " + l["name"].get<std::string>() + ": " + l["guess"]["role"].get<std::string>() +
+                       (l["guess"]["doors_too"].get<bool>() ? "+doors" : "") + " (" +
+                       l["guess"]["reason"].get<std::string>() + ")\n";
+    }
+  }
+  if (!other_guesses.empty()) {
+    std::cout << "guessed roles, which `cad import` uses if the walls above enclose no room:\n" << other_guesses;
   }
   for (const std::string& n : drawing.notes) std::cout << "note: " << n << "\n";
   return kExitOk;

@@ -1,9 +1,12 @@
 #pragma once
 
 #include <optional>
+#include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
+#include "core/cad/cad_drawing.hpp"
 #include "core/map/geometry.hpp"
 #include "core/map/occupancy_grid.hpp"
 
@@ -26,5 +29,39 @@ struct DoorGapOptions {
 // nullopt when no wall gap fits.
 [[nodiscard]] std::optional<Rect> find_door_gap(const cv::Mat& walls, const OccupancyGrid& frame,
                                                 const Rect& door_box_m, const DoorGapOptions& options = {});
+
+// Doors drawn without blocks (docs/cad-import.md, "Doors"): a swing ARC centred on the hinge,
+// which is the end of a wall line, and usually the leaf, a line from the hinge to one end of the
+// arc. The door may be drawn open by any angle (90 degrees, or 15 to 30 when drawn partly open):
+// the arc's other end is where the leaf closes, at the opposite wall end (the jamb), so the
+// opening runs from the hinge to the jamb and is about as wide as the radius. Two swings whose
+// closing ends meet are a double door; its opening runs from one hinge to the other.
+
+struct DoorSwingOptions {
+  double min_radius_m = 0.3;     // leaves narrower than this are cupboard doors or drawing noise
+  double max_radius_m = 1.6;     // wider than a wide single leaf (1.3 m) with a margin
+  double min_sweep_deg = 5.0;    // a swing drawn almost closed still shows a few degrees
+  double max_sweep_deg = 100.0;  // a quarter circle and a little: wider arcs are curved walls
+  double snap_m = 0.06;          // hinge and leaf ends may miss by this much (plus 5% of the radius)
+  double jamb_reach_m = 0.15;    // the jamb may lie this far (plus 10% of the radius) from the arc's end
+};
+
+struct CadDoorSwing {
+  Point2 hinge_m = Point2::Zero();  // the wall end the door turns on (for a double door: one of them)
+  Point2 jamb_m = Point2::Zero();   // the opposite wall end (for a double door: the other hinge)
+  double radius_m = 0.0;
+  double sweep_deg = 0.0;           // how far open it is drawn
+  bool double_door = false;
+  bool jamb_found = false;          // false: the jamb is the arc's closing end (no wall end there)
+  std::string handle;               // the (first) arc's handle
+  std::vector<const CadEntity*> pieces;  // the arcs and leaves: door, not wall
+};
+
+// The door swings among `linework` (entities in drawing units, `metres_per_unit` s): arcs that
+// fit the options, centred on the end of another line or polyline (not the leaf), with a leaf or
+// a wall end at one of their ends. Blocks are not looked at (they are doors already).
+[[nodiscard]] std::vector<CadDoorSwing> find_door_swings(const std::vector<const CadEntity*>& linework,
+                                                         double metres_per_unit,
+                                                         const DoorSwingOptions& options = {});
 
 }  // namespace floorcue

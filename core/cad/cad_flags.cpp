@@ -14,6 +14,8 @@ void apply(const std::string& text, std::vector<std::string>& patterns) {
 CadImportOptions import_options_from_flags(const CadOptionFlags& f, CadImportOptions base) {
   if (f.resolution_m_per_px) base.resolution_m_per_px = *f.resolution_m_per_px;
   if (!f.units.empty()) base.units = cad_units_from_string(f.units);
+  // A layer flag says which layers hold what: the roles are no longer guessed (cad_layers.hpp).
+  if (!f.wall_layers.empty() || !f.door_layers.empty() || !f.label_layers.empty()) base.guess_layers = false;
   apply(f.wall_layers, base.layers.walls);
   apply(f.door_layers, base.layers.doors);
   apply(f.label_layers, base.layers.labels);

@@ -58,16 +58,43 @@ void note_oddities(const Rect& extent, const Classified& c, CadImportResult& res
   }
   if (c.loose_door_lines > 0) {
     result.warnings.push_back(finding(std::to_string(c.loose_door_lines) +
-                                          " entities on door layers are not block references: their openings stay "
-                                          "free, but no door objects are made for them",
+                                          " entities on door layers are neither block references nor door swings: "
+                                          "their openings stay free, but no door objects are made for them",
+                                      Severity::kInfo));
+  }
+  if (c.not_names > 0) {
+    result.warnings.push_back(finding(std::to_string(c.not_names) +
+                                          " labels are only numbers or dimensions (room numbers, \"4000\"): they "
+                                          "name no room",
                                       Severity::kInfo));
   }
 }
 
-}  // namespace
+std::string joined_layers(const std::vector<CadLayerGuess>& guesses, CadLayerRole role, bool doors_too = false) {
+  std::string out;
+  for (const CadLayerGuess& g : guesses) {
+    if (g.role == role || (doors_too && g.doors_too)) out += (out.empty() ? "" : ", ") + g.layer;
+  }
+  return out.empty() ? "none" : out;
+}
 
-CadImportResult import_cad_drawing(const CadDrawing& drawing, const CadImportOptions& o) {
-  check_options(o);
+Diagnostic guess_note(const std::string& why, const std::vector<CadLayerGuess>& guesses) {
+  return finding(why + ": the layer roles are guessed from the layers' names and contents: walls on " +
+                     joined_layers(guesses, CadLayerRole::kWall) + "; doors on " +
+                     joined_layers(guesses, CadLayerRole::kDoor, true) + "; labels on " +
+                     joined_layers(guesses, CadLayerRole::kLabel) +
+                     " (`floorcue cad layers` says why; --wall-layers, --door-layers, --label-layers override)",
+                 Severity::kInfo);
+}
+
+std::string wall_patterns(const CadImportOptions& o) {
+  std::string patterns;
+  for (const std::string& p : o.layers.walls) patterns += (patterns.empty() ? "" : ",") + p;
+  return patterns;
+}
+
+// The import with `o.layers` as they are.
+CadImportResult import_with_layers(const CadDrawing& drawing, const CadImportOptions& o) {
   CadImportResult result;
   const ResolvedUnits units = resolve_units(drawing.insunits, o.units, drawing.path.string());
   const double s = metres_per_unit(units.units);
@@ -76,9 +103,12 @@ CadImportResult import_cad_drawing(const CadDrawing& drawing, const CadImportOpt
   result.summary.units = to_string(units.units);
   result.summary.units_source = units.source;
 
-  const std::vector<PlacedInsert> placed = place_inserts(drawing, o, s, result.warnings);
+  std::vector<PlacedInsert> placed = place_inserts(drawing, o, s, result.warnings);
   const Classified c = classify(drawing, o, placed, s);
   if (c.walls.empty()) throw_no_walls(drawing, o);
+  place_swings(c, placed);
+  result.summary.door_swings = static_cast<int>(c.swings.size());
+  result.summary.not_name_labels = c.not_names;
   const Rect extent = wall_extent(c, placed, s);
   note_oddities(extent, c, result);
 
@@ -108,6 +138,41 @@ CadImportResult import_cad_drawing(const CadDrawing& drawing, const CadImportOpt
   result.source.units = result.summary.units;
   result.source.metres_per_unit = s;
   result.source.options = to_json(o);
+  return result;
+}
+
+}  // namespace
+
+CadImportResult import_cad_drawing(const CadDrawing& drawing, const CadImportOptions& o) {
+  check_options(o);
+  if (!o.guess_layers) return import_with_layers(drawing, o);
+  const double s = metres_per_unit(resolve_units(drawing.insunits, o.units, drawing.path.string()).units);
+  const std::vector<CadLayerGuess> guesses = guess_layer_roles(drawing, s, o.layers, o.door_swings);
+  CadImportOptions guessed = o;
+  guessed.layers = patterns_from_guesses(guesses, o.layers);
+  const auto use_guess = [&](CadImportResult r, const std::string& why) {
+    r.summary.layers_guessed = true;
+    r.warnings.insert(r.warnings.begin(), guess_note(why, guesses));
+    r.source.options = to_json(o);  // the options as given: a re-import guesses again
+    return r;
+  };
+  if (!patterns_find_walls(drawing, o.layers)) {
+    if (!patterns_find_walls(drawing, guessed.layers)) throw_no_walls(drawing, o);
+    return use_guess(import_with_layers(drawing, guessed),
+                     "no linework on a layer matching the wall layers " + wall_patterns(o));
+  }
+  CadImportResult result = import_with_layers(drawing, o);
+  if (result.summary.rooms > 0 || guessed.layers.walls.empty()) return result;
+  // The named layers hold walls, but they enclose nothing ("Doors/Windows" matches *WINDOW*).
+  try {
+    CadImportResult alternative = import_with_layers(drawing, guessed);
+    if (alternative.summary.rooms > 0) {
+      return use_guess(std::move(alternative), "the walls on layers matching " + wall_patterns(o) +
+                                                   " enclose no room");
+    }
+  } catch (const Error&) {
+    // The guess is no better; the import as the patterns say stands, with its warnings.
+  }
   return result;
 }
 

@@ -26,6 +26,11 @@ struct CadImportOptions {
   double resolution_m_per_px = 0.05;  // floor plan cell size (the paper's maps use 0.05 m)
   CadUnits units = CadUnits::kAuto;   // kAuto: the drawing's $INSUNITS (see cad_units.hpp)
   CadLayerPatterns layers;            // which layers hold walls, doors, labels; which to ignore
+  // When `layers` finds no walls, or walls that enclose no free space, guess the roles from the
+  // layers' names and contents instead (cad_layers.hpp) and say so. Off when a layer flag
+  // (--wall-layers, --door-layers, --label-layers) was given: flags override guesses.
+  bool guess_layers = true;
+  DoorSwingOptions door_swings;       // doors drawn as an arc and a leaf, without a block
   std::vector<std::string> door_blocks{"*DOOR*"};  // block names that are doors on any layer
   std::vector<BlockClassRule> block_classes;        // fixture blocks -> object classes
   double margin_m = 1.0;              // unknown space around the walls' extent
@@ -49,12 +54,16 @@ struct CadImportSummary {
   std::string units_source;    // "$INSUNITS", "--units"...
   int wall_entities = 0;
   int label_count = 0;
-  int doors = 0;
+  int doors = 0;               // door blocks and door swings
+  int door_swings = 0;         // of those, drawn without a block (a double door counts once)
   int doors_not_in_gap = 0;    // placed at their block outline
   int fixtures = 0;
   int cavity_cells = 0;
   int rooms = 0;
   int named_rooms = 0;
+  int rooms_with_area = 0;     // rooms whose label states an area (kept in the source record)
+  int not_name_labels = 0;     // labels that are only a number or a dimension
+  bool layers_guessed = false; // the roles came from cad_layers.hpp, not from the patterns
 };
 
 struct CadImportResult {

@@ -33,8 +33,8 @@ std::vector<Rect> place_objects(const CadImportOptions& o, const std::vector<Pla
       continue;
     }
     ++result.summary.doors_not_in_gap;
-    Diagnostic d = finding("door block '" + p.insert->block + "' (handle " + p.insert->handle +
-                           ") is in no wall opening; its object covers the block's outline");
+    Diagnostic d = finding(p.what + " is in no wall opening; its object covers " +
+                           (p.insert != nullptr ? "the block's outline" : "the line from hinge to jamb"));
     d.x_m = p.box_m.center().x();
     d.y_m = p.box_m.center().y();
     result.warnings.push_back(d);
@@ -51,10 +51,18 @@ void make_rooms(const CadImportOptions& o, const Classified& c, const cv::Mat& d
       if (doors.at<uint8_t>(r, col) != 0) closed.set_value(col, r, 100);
   RoomSegmentation seg = segment_rooms(closed, o.rooms);
   level.rooms = std::move(seg.rooms);
-  name_rooms(level.rooms, seg.labels, level.floor_plan.grid, c.labels, o.label_reach_m, result.warnings);
+  std::vector<CadRoomArea> areas;
+  name_rooms(level.rooms, seg.labels, level.floor_plan.grid, c.labels, o.label_reach_m, result.warnings, &areas);
   for (Room& room : level.rooms) {
     room.category = category_for_name(room.name, result.map.categories);
-    result.source.rooms.push_back({room.id, room.name});
+    CadImportedRoom record{room.id, room.name};
+    for (const CadRoomArea& a : areas) {
+      if (a.room_id != room.id) continue;
+      record.area_m2 = a.area_m2;
+      record.area_text = a.text;
+      ++result.summary.rooms_with_area;
+    }
+    result.source.rooms.push_back(record);
     if (!room.name.empty()) ++result.summary.named_rooms;
   }
   result.summary.rooms = static_cast<int>(level.rooms.size());
@@ -67,7 +75,7 @@ void add_objects(const std::vector<PlacedInsert>& placed, const std::vector<Rect
     if (result.map.find_class(cls) == nullptr) result.map.classes.push_back(default_class_for(cls));
     const int id = static_cast<int>(i) + 1;
     level.objects.push_back({id, cls, rects[i]});
-    result.source.objects.push_back({id, placed[i].insert->handle, cls, rects[i]});
+    result.source.objects.push_back({id, placed[i].handle, cls, rects[i]});
   }
 }
 

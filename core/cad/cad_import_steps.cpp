@@ -2,6 +2,7 @@
 #include <set>
 
 #include "core/cad/cad_import_steps.hpp"
+#include "core/cad/cad_rooms.hpp"
 
 namespace floorcue::cad_steps {
 
@@ -34,9 +35,12 @@ std::vector<PlacedInsert> place_inserts(const CadDrawing& drawing, const CadImpo
   for (const CadInsert& insert : drawing.inserts) {
     const CadLayerRole role = layer_role(o.layers, insert.layer);
     if (role == CadLayerRole::kIgnored) continue;
-    PlacedInsert p{&insert, class_for_block(o.block_classes, insert.block), false, {1, 1, -1, -1}};
+    PlacedInsert p{&insert, class_for_block(o.block_classes, insert.block), false, {1, 1, -1, -1},
+                   insert.handle, "door block '" + insert.block + "' (handle " + insert.handle + ")"};
+    // A block on a layer named for doors is a door even when the layer holds walls too.
+    const bool door_layer = role == CadLayerRole::kDoor || matches_any(o.layers.doors, insert.layer);
     p.door = p.class_name == kDoorClass ||
-             (p.class_name.empty() && (role == CadLayerRole::kDoor || matches_any(o.door_blocks, insert.block)));
+             (p.class_name.empty() && (door_layer || matches_any(o.door_blocks, insert.block)));
     if (p.door) p.class_name = kDoorClass;
     if (p.class_name.empty()) continue;
     const auto it = index.find(insert.handle);
@@ -59,27 +63,68 @@ std::vector<PlacedInsert> place_inserts(const CadDrawing& drawing, const CadImpo
   return placed;
 }
 
+namespace {
+
+bool is_text(CadEntityType t) { return t == CadEntityType::kText || t == CadEntityType::kMText; }
+
+// Labels say a name, an area, or only a number (room numbers, dimensions: dropped).
+void add_label(const CadEntity& e, double s, Classified& c) {
+  const CadLabelText text = read_label_text(e.text);
+  if (text.name.empty() && !text.area_m2) {
+    ++c.not_names;
+    return;
+  }
+  c.labels.push_back({text.name, e.position * s, text.area_m2, text.area_text});
+}
+
+}  // namespace
+
 Classified classify(const CadDrawing& drawing, const CadImportOptions& o, const std::vector<PlacedInsert>& placed,
                     double s) {
   std::set<std::string> object_handles;
-  for (const PlacedInsert& p : placed) object_handles.insert(p.insert->handle);
+  for (const PlacedInsert& p : placed) object_handles.insert(p.handle);
   Classified c;
+  std::vector<const CadEntity*> loose;  // linework on wall and door layers outside blocks
   for (const CadEntity& e : drawing.entities) {
     if (e.annotation) continue;
     const CadLayerRole role = layer_role(o.layers, e.layer);
     if (role == CadLayerRole::kIgnored) continue;
     const bool object_piece = e.in_block && object_handles.count(e.handle) > 0;
-    if (is_linework(e.type) && (role == CadLayerRole::kDoor || object_piece)) {
+    if (is_linework(e.type) && !e.in_block && (role == CadLayerRole::kWall || role == CadLayerRole::kDoor)) {
+      loose.push_back(&e);
+    } else if (is_linework(e.type) && (role == CadLayerRole::kDoor || object_piece)) {
       c.door_lines.push_back(&e);
-      if (!e.in_block && role == CadLayerRole::kDoor) ++c.loose_door_lines;
     } else if (is_linework(e.type) && role == CadLayerRole::kWall) {
       c.walls.push_back(&e);
-    } else if ((e.type == CadEntityType::kText || e.type == CadEntityType::kMText) && role == CadLayerRole::kLabel &&
-               !e.text.empty()) {
-      c.labels.push_back({e.text, e.position * s});
+    } else if (is_text(e.type) && (role == CadLayerRole::kLabel || role == CadLayerRole::kWall) && !e.text.empty()) {
+      add_label(e, s, c);
+    }
+  }
+  c.swings = find_door_swings(loose, s, o.door_swings);
+  std::set<const CadEntity*> swing_pieces;
+  for (const CadDoorSwing& d : c.swings) swing_pieces.insert(d.pieces.begin(), d.pieces.end());
+  for (const CadEntity* e : loose) {
+    if (swing_pieces.count(e)) {
+      c.door_lines.push_back(e);
+    } else if (layer_role(o.layers, e->layer) == CadLayerRole::kDoor) {
+      c.door_lines.push_back(e);
+      ++c.loose_door_lines;
+    } else {
+      c.walls.push_back(e);
     }
   }
   return c;
+}
+
+void place_swings(const Classified& c, std::vector<PlacedInsert>& placed) {
+  for (const CadDoorSwing& d : c.swings) {
+    const Point2& a = d.hinge_m;
+    const Point2& b = d.jamb_m;
+    const Rect box{std::min(a.x(), b.x()), std::min(a.y(), b.y()), std::max(a.x(), b.x()), std::max(a.y(), b.y())};
+    placed.push_back({nullptr, kDoorClass, true, box, d.handle,
+                      std::string(d.double_door ? "double door swing" : "door swing") + " (arc handle " + d.handle +
+                          ")"});
+  }
 }
 
 void paint(CellPainter& painter, const CadEntity& e, double s, bool hairline) {

@@ -30,6 +30,7 @@ nlohmann::ordered_json to_json(const CadImportOptions& o) {
   j["door_layers"] = o.layers.doors;
   j["label_layers"] = o.layers.labels;
   j["ignored_layers"] = o.layers.ignored;
+  j["guess_layers"] = o.guess_layers;
   j["door_blocks"] = o.door_blocks;
   nlohmann::ordered_json classes = nlohmann::ordered_json::object();
   for (const BlockClassRule& r : o.block_classes) classes[r.pattern] = r.class_name;
@@ -54,6 +55,7 @@ CadImportOptions cad_options_from_json(const nlohmann::ordered_json& j, CadImpor
   read_into(j, "door_layers", base.layers.doors, file);
   read_into(j, "label_layers", base.layers.labels, file);
   read_into(j, "ignored_layers", base.layers.ignored, file);
+  read_into(j, "guess_layers", base.guess_layers, file);
   read_into(j, "door_blocks", base.door_blocks, file);
   if (j.contains("block_classes")) {
     const auto& classes = j.at("block_classes");

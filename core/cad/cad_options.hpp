@@ -10,7 +10,7 @@ namespace floorcue {
 
 // The import options a map records (cad_source.hpp "options"), so that a re-import reads the
 // drawing the same way: resolution, units, layer and block patterns, block classes, margins.
-// Keys: resolution, units, wall_layers, door_layers, label_layers, ignored_layers, door_blocks,
+// Keys: resolution, units, wall_layers, door_layers, label_layers, ignored_layers, guess_layers, door_blocks,
 // block_classes ({pattern: class}), margin_m, cavity_max_width_m, door_width_m, min_room_area_m2,
 // simplify_tolerance_m.
 [[nodiscard]] nlohmann::ordered_json to_json(const CadImportOptions& options);

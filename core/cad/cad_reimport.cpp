@@ -137,11 +137,13 @@ void merge_rooms(const Level& old_level, const CadSourceRecord& old_record, int 
   for (size_t i = 0; i < level.rooms.size(); ++i) {
     Room& room = level.rooms[i];
     const std::string drawn_name = room.name;
+    // The import's record of this room (same order as the rooms): the area its label states.
+    const CadImportedRoom drawn = i < fresh.source.rooms.size() ? fresh.source.rooms[i] : CadImportedRoom{};
     const auto m = match.find(static_cast<int>(i));
     if (m == match.end()) {
       room.id = next_id++;
       ++report.rooms_added;
-      record.push_back({room.id, drawn_name});
+      record.push_back({room.id, drawn_name, drawn.area_m2, drawn.area_text});
       continue;
     }
     const Room& old = old_level.rooms[static_cast<size_t>(m->second)];
@@ -152,7 +154,7 @@ void merge_rooms(const Level& old_level, const CadSourceRecord& old_record, int 
     const auto n = imported_name.find(old.id);
     const bool renamed_by_user = n == imported_name.end() || n->second != old.name;
     if (renamed_by_user) room.name = old.name;
-    record.push_back({room.id, drawn_name});
+    record.push_back({room.id, drawn_name, drawn.area_m2, drawn.area_text});
   }
   fresh.source.rooms = std::move(record);
   for (size_t k = 0; k < old_level.rooms.size(); ++k) {

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <map>
+#include <regex>
+#include <sstream>
+#include <vector>
 
 #include "core/cad/cad_import_steps.hpp"
 
@@ -34,20 +38,25 @@ int segment_at(const cv::Mat& segments, const OccupancyGrid& grid, const Point2&
 }  // namespace
 
 void name_rooms(std::vector<Room>& rooms, const cv::Mat& segments, const OccupancyGrid& grid,
-                const std::vector<CadLabel>& labels, double reach_m, Diagnostics& warnings) {
+                const std::vector<CadLabel>& labels, double reach_m, Diagnostics& warnings,
+                std::vector<CadRoomArea>* areas) {
   const int reach_px = static_cast<int>(std::ceil(reach_m / grid.resolution_m_per_px()));
   std::map<int, std::vector<const CadLabel*>> by_room;
   for (const CadLabel& label : labels) {
     const std::string name = room_name_from_text(label.text);
-    if (name.empty()) continue;
+    if (name.empty() && !label.area_m2) continue;
     const int v = segment_at(segments, grid, label.position_m, reach_px);
     const auto room = std::find_if(rooms.begin(), rooms.end(), [v](const Room& r) { return r.id == v; });
     if (v <= 0 || room == rooms.end()) {
-      warnings.push_back({kRule, Severity::kWarning, "room label '" + name + "' lies in no room", {}, std::nullopt,
-                          std::nullopt, std::nullopt, label.position_m.x(), label.position_m.y()});
+      warnings.push_back({kRule, Severity::kWarning,
+                          "room label '" + (name.empty() ? label.area_text : name) + "' lies in no room", {},
+                          std::nullopt, std::nullopt, std::nullopt, label.position_m.x(), label.position_m.y()});
       continue;
     }
-    by_room[static_cast<int>(room - rooms.begin())].push_back(&label);
+    if (label.area_m2 && areas != nullptr &&
+        std::none_of(areas->begin(), areas->end(), [&](const CadRoomArea& a) { return a.room_id == room->id; }))
+      areas->push_back({room->id, *label.area_m2, label.area_text});
+    if (!name.empty()) by_room[static_cast<int>(room - rooms.begin())].push_back(&label);
   }
   for (auto& [index, list] : by_room) {
     std::stable_sort(list.begin(), list.end(), [](const CadLabel* a, const CadLabel* b) {
@@ -92,6 +101,114 @@ std::string room_name_from_text(const std::string& text) {
     if (space) out += ' ';
     space = false;
     out += ch;
+  }
+  return out;
+}
+
+namespace {
+
+constexpr double kSquareMetresPerSquareFoot = 0.09290304;
+
+std::string lower_ascii(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string trim_space(const std::string& s) {
+  const size_t b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+// "12,5" / "12.5" / "1 234" -> 12.5 / 1234; a comma is a decimal comma unless a point follows.
+double parse_decimal(std::string digits) {
+  std::string out;
+  const bool has_point = digits.find('.') != std::string::npos;
+  for (const char c : digits) {
+    if (c == ',') {
+      if (!has_point) out += '.';
+    } else if (c != ' ' && c != '\'') {
+      out += c;
+    }
+  }
+  return std::strtod(out.c_str(), nullptr);
+}
+
+// Appends code point `cp` as UTF-8.
+void append_utf8(std::string& out, unsigned long cp) {
+  if (cp < 0x80) {
+    out += static_cast<char>(cp);
+  } else if (cp < 0x800) {
+    out += static_cast<char>(0xC0 | (cp >> 6));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else if (cp < 0x10000) {
+    out += static_cast<char>(0xE0 | (cp >> 12));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (cp >> 18));
+    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  }
+}
+
+bool is_hex(char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; }
+
+}  // namespace
+
+CadLabelText read_label_text(const std::string& text) {
+  // A number, then (for areas) a unit of area; (?:...) keeps the groups few.
+  static const std::regex number_only(R"(^[+\-]?\d+(?:[.,' ]\d+)*\s*(?:mm|cm|m)?$)");
+  static const std::regex area(
+      R"(^(?:(?:a|area|fl(?:ä|ae)che|areal|nfl)\s*[=:]?\s*)?(\d+(?:[.,' ]\d+)*)\s*)"
+      R"((m2|m²|m\^2|qm|sqm|sq\.? ?m\.?|ft2|ft²|ft\^2|sq\.? ?ft\.?|sf)$)");
+  CadLabelText out;
+  bool has_name = false;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const std::string l = lower_ascii(trim_space(line));
+    if (l.empty()) continue;
+    std::smatch m;
+    if (std::regex_match(l, m, area)) {
+      if (!out.area_m2) {
+        const double value = parse_decimal(m[1].str());
+        const std::string unit = m[2].str();
+        const bool feet = unit.find("ft") != std::string::npos || unit == "sf";
+        out.area_m2 = feet ? value * kSquareMetresPerSquareFoot : value;
+        out.area_text = trim_space(line);
+      }
+      continue;
+    }
+    // A number on its own names nothing ("104", "4000"); with a name it is part of it ("Office\P1").
+    has_name = has_name || !std::regex_match(l, number_only);
+    out.name += (out.name.empty() ? "" : "\n") + trim_space(line);
+  }
+  if (!has_name) out.name.clear();
+  return out;
+}
+
+std::string decode_dxf_escapes(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\\' && i + 6 < text.size() && (text[i + 1] == 'U' || text[i + 1] == 'u') &&
+        text[i + 2] == '+' && is_hex(text[i + 3]) && is_hex(text[i + 4]) && is_hex(text[i + 5]) &&
+        is_hex(text[i + 6])) {
+      append_utf8(out, std::strtoul(text.substr(i + 3, 4).c_str(), nullptr, 16));
+      i += 6;
+      continue;
+    }
+    if (text.compare(i, 2, "%%") == 0 && i + 2 < text.size()) {
+      const char c = static_cast<char>(std::tolower(static_cast<unsigned char>(text[i + 2])));
+      const char* replacement = c == 'c' ? "\u2300" : c == 'd' ? "\u00B0" : c == 'p' ? "\u00B1" : c == '%' ? "%" : nullptr;
+      if (replacement != nullptr) {
+        out += replacement;
+        i += 2;
+        continue;
+      }
+    }
+    out += text[i];
   }
   return out;
 }

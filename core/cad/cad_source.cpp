@@ -60,7 +60,14 @@ nlohmann::ordered_json to_json(const CadSourceRecord& r) {
   j["metres_per_unit"] = r.metres_per_unit;
   j["options"] = r.options;
   j["rooms"] = nlohmann::ordered_json::array();
-  for (const CadImportedRoom& room : r.rooms) j["rooms"].push_back({{"id", room.id}, {"name", room.name}});
+  for (const CadImportedRoom& room : r.rooms) {
+    nlohmann::ordered_json e{{"id", room.id}, {"name", room.name}};
+    if (room.area_m2) {
+      e["area_m2"] = round_to(*room.area_m2, kCanonicalDecimals);
+      e["area_label"] = room.area_text;
+    }
+    j["rooms"].push_back(e);
+  }
   j["objects"] = nlohmann::ordered_json::array();
   for (const CadImportedObject& o : r.objects) {
     const auto d = [](double v) { return round_to(v, kCanonicalDecimals); };
@@ -88,7 +95,10 @@ CadSourceRecord cad_source_from_json(const nlohmann::ordered_json& j, const std:
     const auto& rooms = member(j, "rooms", p, file);
     for (size_t i = 0; i < rooms.size(); ++i) {
       const std::string at = json_pointer_append(json_pointer_append(p, "rooms"), i);
-      r.rooms.push_back({get<int>(rooms[i], "id", at, file), get<std::string>(rooms[i], "name", at, file)});
+      CadImportedRoom room{get<int>(rooms[i], "id", at, file), get<std::string>(rooms[i], "name", at, file)};
+      if (rooms[i].contains("area_m2")) room.area_m2 = get<double>(rooms[i], "area_m2", at, file);
+      if (rooms[i].contains("area_label")) room.area_text = get<std::string>(rooms[i], "area_label", at, file);
+      r.rooms.push_back(room);
     }
   }
   if (j.contains("objects")) {

@@ -16,7 +16,7 @@ namespace floorcue {
 // (docs/cad-import.md, "What the map remembers"):
 //   {"path": "plan.dxf", "sha256": "...", "size_bytes": 1234, "format": "DXF", "level": "0",
 //    "units": "mm", "metres_per_unit": 0.001, "options": {...},
-//    "rooms": [{"id": 1, "name": "Office 1"}, ...],
+//    "rooms": [{"id": 1, "name": "Office 1", "area_m2": 12.5, "area_label": "12,5 m²"}, ...],
 //    "objects": [{"id": 1, "source": "3E", "class": "door", "rect": [x0, y0, x1, y1]}, ...]}
 // `path` is relative to the map file's folder (absolute when the map's place was not known);
 // rooms and objects are what the import made, so that a re-import can tell them from the user's.
@@ -26,6 +26,8 @@ inline constexpr const char* kCadSourceKey = "cad_source";
 struct CadImportedRoom {
   int id = 0;
   std::string name;  // as the import named it
+  std::optional<double> area_m2;  // the area its label states ("12,5 m²"), when one does
+  std::string area_text;          // that label as written
   friend bool operator==(const CadImportedRoom&, const CadImportedRoom&) = default;
 };
 
