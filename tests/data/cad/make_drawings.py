@@ -43,12 +43,19 @@ office_m_v2.dxf: office_m.dxf changed: the whiteboard moved to y 3.3, the sink g
 for everything else).
 
 no_units.dxf: a square room with $INSUNITS 0.  no_walls.dxf: only text, on layer TEXT.
+
+workshop.dxf, refit.dxf, hjem.dxf: drawings as people really draw them (no CAD standard, door
+swings without blocks, layer names in German and Danish): see everyday_drawings.py.
 """
 
 import math
+import os
 import sys
 
 import ezdxf
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import everyday_drawings  # noqa: E402
 
 
 def office(path, unit, insunits, board_y=5.8, with_sink=True):
@@ -128,6 +135,9 @@ def main():
     office(f"{out}/office_m_v2.dxf", 1.0, 6, board_y=3.3, with_sink=False)
     square(f"{out}/no_units.dxf", 0, "A-WALL")
     square(f"{out}/no_walls.dxf", 6, "TEXT")
+    everyday_drawings.workshop(f"{out}/workshop.dxf", ezdxf)
+    everyday_drawings.refit(f"{out}/refit.dxf", ezdxf)
+    everyday_drawings.hjem(f"{out}/hjem.dxf", ezdxf)
 
 
 if __name__ == "__main__":
