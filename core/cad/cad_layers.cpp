@@ -229,8 +229,12 @@ double guess_axes(const CadDrawing& drawing) {
   for (const CadEntity& e : drawing.entities) {
     if (e.annotation || e.in_block || (e.type != CadEntityType::kLine && e.type != CadEntityType::kPolyline)) continue;
     for (const CadPath& p : e.paths)
-      for (size_t i = 1; i < p.size(); ++i)
-        bins[static_cast<size_t>(std::lround(guess_angle_mod90(p[i - 1], p[i]))) % 90] += (p[i] - p[i - 1]).norm();
+      for (size_t i = 1; i < p.size(); ++i) {
+        const double angle = guess_angle_mod90(p[i - 1], p[i]);
+        const double len = (p[i] - p[i - 1]).norm();
+        if (!std::isfinite(angle) || !std::isfinite(len)) continue;  // stray NaN or huge coordinates
+        bins[static_cast<size_t>(std::lround(angle)) % 90] += len;
+      }
   }
   return static_cast<double>(std::max_element(bins.begin(), bins.end()) - bins.begin());
 }

@@ -141,6 +141,25 @@ TEST(CadDoorSwings, ArcsThatAreNoDoorsAreLeftAlone) {
   EXPECT_TRUE(find_door_swings(block.pointers(), 1.0).empty());
 }
 
+TEST(CadDoorSwings, DegenerateArcsAndNanCoordinatesAreNoDoorsAndNoCrash) {
+  SwingScene s = swing_scene(0.0, 1, 90.0, true);
+  CadEntity point_arc = swing_test_arc({0, 0}, 0.0, 0, 90, "P");  // radius 0: every point the same
+  CadEntity nan_arc = swing_test_arc({0, 0}, 0.9, 0, 90, "N");
+  nan_arc.paths[0][1] = Point2(std::nan(""), 0.0);
+  CadEntity nan_line = swing_test_line({std::nan(""), 0}, {1, std::nan("")});
+  s.entities.push_back(point_arc);
+  s.entities.push_back(nan_arc);
+  s.entities.push_back(nan_line);
+  const std::vector<CadDoorSwing> doors = find_door_swings(s.pointers(), 1.0);
+  EXPECT_EQ(doors.size(), 1u);  // the real one only
+  CadDrawing d;
+  d.entities = s.entities;
+  d.layers = {{"0", {{"LINE", 4}, {"ARC", 3}}}};
+  const std::vector<CadLayerGuess> g = guess_layer_roles(d, 1.0, CadLayerPatterns{});
+  ASSERT_EQ(g.size(), 1u);
+  EXPECT_FALSE(g[0].reason.empty());
+}
+
 TEST(CadLabelText, AreasAreReadNumbersAndDimensionsNameNothing) {
   EXPECT_EQ(read_label_text("Kitchen").name, "Kitchen");
   EXPECT_FALSE(read_label_text("Kitchen").area_m2.has_value());
