@@ -153,6 +153,7 @@ TEST(CadEveryday, RefitWithGermanLayersGivesItsRoomsAndTheDoorOnDoorsWindowsIsAD
   EXPECT_EQ(r.summary.doors, 5);
   EXPECT_EQ(r.summary.door_swings, 4);
   EXPECT_EQ(r.summary.doors_not_in_gap, 0);
+  EXPECT_EQ(r.summary.rooms_with_area, 0);
   const Level& level = r.map.levels.at(0);
   for (const EverydayOpening& o : std::vector<EverydayOpening>{
            {0.0, 1.0, 0.9}, {4.0, 1.0, 0.9}, {4.0, 4.5, 0.9}, {4.0, 8.0, 0.9}, {4.0, 10.5, 0.8}})
@@ -165,7 +166,9 @@ TEST(CadEveryday, DanishNamesFromCodePage1252AndUnicodeEscapesComeThroughIntact)
   FLOORCUE_REQUIRE_EZDXF_DRAWINGS();
   const CadImportResult& r = everyday("hjem.dxf");
   EXPECT_EQ(everyday_room_names(r), (std::set<std::string>{"Køkken", "Fællesrum"}));
+  EXPECT_EQ(r.summary.doors, 2);
   EXPECT_EQ(r.summary.door_swings, 2);
+  EXPECT_EQ(r.summary.rooms_with_area, 1);
   const CadDrawing d = read_cad_drawing(cad_drawings_dir() / "hjem.dxf");
   std::set<std::string> layers;
   for (const CadLayerInfo& l : d.layers) layers.insert(l.name);
