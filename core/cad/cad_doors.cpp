@@ -136,6 +136,7 @@ bool swing_is_straight(const CadEntity& e) {
 std::optional<SwingArc> swing_fit_arc(const CadEntity& e, double s) {
   if (e.type != CadEntityType::kArc || e.paths.size() != 1 || e.paths[0].size() < 3) return std::nullopt;
   const CadPath& p = e.paths[0];
+  if (!std::all_of(p.begin(), p.end(), [](const Point2& q) { return q.allFinite(); })) return std::nullopt;
   const Point2 a = p.front() * s;
   const Point2 b = p[p.size() / 2] * s;
   const Point2 c = p.back() * s;
