@@ -94,6 +94,10 @@ target_link_libraries(floorcue_core_hot PRIVATE Eigen3::Eigen OpenCV::minimal nl
 if(NOT FLOORCUE_SANITIZE)
   target_compile_options(floorcue_core_hot PRIVATE "$<$<CONFIG:RelWithDebInfo,Release>:-O3>")
 endif()
+# The beam-end kernels' AVX-512 path is compiled for a target with FMA; without this GCC would fuse
+# its multiplies and adds (it does by default in C++), and the path would no longer give the
+# scalar path's bits (core/localization/beam_end_kernels.hpp).
+target_compile_options(floorcue_core_hot PRIVATE -ffp-contract=off)
 floorcue_set_warnings(floorcue_core_hot)
 
 add_library(floorcue_core STATIC ${FLOORCUE_CORE_SOURCES} $<TARGET_OBJECTS:floorcue_core_hot>

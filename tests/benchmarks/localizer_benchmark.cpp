@@ -4,7 +4,14 @@
 //   whole filter step at 10,000 particles, 2 threads                <= 3 ms
 //   replay of a 10-minute synthetic log at 10,000 particles         >= 50x real time
 // Usage: localizer_benchmark [--quick]   (--quick: a 1-minute log, fewer repetitions)
+//        localizer_benchmark --map DIR [--quick]
 // Prints its figures; it is not a test.
+//
+// --map DIR (issue 27): the paper's code's workload on a real map (a MAPhisto / hsmcl folder,
+// e.g. ../shared/data/hsmcl-jmap): 10,000 particles uniform over the free cells, 8 detections of
+// the mapped objects nearest a pose, 100 and 1,000 beams of a scan ray-cast at that pose, 1 and
+// 2 threads, every SIMD path of the beam-end kernel (targets: beam-end 10k x 100, 1 thread
+// <= 0.4 ms; 10k x 1,000, 2 threads <= 2 ms; semantic 10k x 8 <= 0.29 ms).
 
 #include <algorithm>
 #include <chrono>
@@ -13,7 +20,11 @@
 #include <filesystem>
 #include <vector>
 
+#include "core/localization/localization_map.hpp"
 #include "core/localization/localizer.hpp"
+#include "core/localization/parallel_blocks.hpp"
+#include "core/map/lidar_obstacles.hpp"
+#include "core/map/maphisto.hpp"
 #include "core/localization/replay.hpp"
 #include "core/log/log_writer.hpp"
 #include "tests/core/localization/synthetic_world.hpp"
@@ -43,7 +54,7 @@ Timing time_it(int reps, F&& f) {
 }
 
 void report(const char* what, const Timing& t, double target_ms) {
-  std::printf("%-58s median %7.3f ms  min %7.3f ms  (target <= %.1f ms)\n", what, t.median_ms, t.min_ms, target_ms);
+  std::printf("%-58s median %7.3f ms  min %7.3f ms  (target <= %.2f ms)\n", what, t.median_ms, t.min_ms, target_ms);
 }
 
 ParticleSet spread(const OccupancyGrid& grid, size_t n, uint64_t seed) {
@@ -175,12 +186,125 @@ void bench_replay(const SemanticMap& map, const BearingMasks& vis, const LogHead
   std::filesystem::remove_all(dir);
 }
 
+
+// Runs fn(begin, end) over the particles in the localizer's fixed blocks on `pool`.
+template <typename F>
+void over_blocks(ParallelBlocks& pool, size_t n, F&& fn) {
+  pool.run(block_count(n), [&](size_t b) { fn(block_begin(b), block_end(b, n)); });
+}
+
+void bench_real_map(const std::filesystem::path& dir, int reps) {
+  const SemanticMap map = import_maphisto(dir).map;
+  const Level& level = map.levels[0];
+  const LocalizerConfig config;
+  const OccupancyGrid grid = lidar_obstacle_grid(map, level, config.lidar.obstacle_margin_m);
+  std::printf("%s: %d x %d cells at %.3f m, %zu objects\n", dir.filename().c_str(), grid.width_px(),
+              grid.height_px(), grid.resolution_m_per_px(), level.objects.size());
+  // The pose: the free cell deepest inside free space (seeded, so every run takes the same).
+  const DistanceField edt = DistanceField::build(level.floor_plan.grid, EdtObstacles::kOccupied);
+  Pose2 pose;
+  float best = -1.0F;
+  for (int row = 0; row < grid.height_px(); ++row) {
+    for (int col = 0; col < grid.width_px(); ++col) {
+      if (edt.distance_m(col, row) > best && level.floor_plan.grid.value(col, row) == 0) {
+        best = edt.distance_m(col, row);
+        const Point2 c = grid.cell_center(col, row);
+        pose = {c.x(), c.y(), 0.3};
+      }
+    }
+  }
+  // A scan ray-cast from it (the YouBot's two lidars merged), and 8 detections of the mapped
+  // objects nearest it, at their true bearings.
+  const LogHeader rig = test::youbot_rig();
+  std::vector<LogRecord> one;
+  test::simulate_log(map, rig, {pose}, {}, [&](const LogRecord& r) { one.push_back(r); });
+  ScanAssembler assembler(rig);
+  BeamEnds merged;
+  for (const auto& r : one) {
+    if (const auto* sc = std::get_if<ScanRecord>(&r)) {
+      for (const auto& m : assembler.add(*sc)) merged = m.ends;
+    }
+  }
+  std::vector<const Object*> objects;
+  for (const Object& o : level.objects) objects.push_back(&o);
+  std::sort(objects.begin(), objects.end(), [&](const Object* a, const Object* b) {
+    return (a->rect.normalized().center() - Point2{pose.x_m, pose.y_m}).norm() <
+           (b->rect.normalized().center() - Point2{pose.x_m, pose.y_m}).norm();
+  });
+  std::vector<SemanticCue> cues;
+  for (size_t k = 0; k < std::min<size_t>(8, objects.size()); ++k) {
+    const Point2 d = objects[k]->rect.normalized().center() - Point2{pose.x_m, pose.y_m};
+    cues.push_back({map.class_index(objects[k]->class_name), wrap_angle(std::atan2(d.y(), d.x()) - pose.yaw_rad)});
+  }
+  std::printf("pose (%.2f, %.2f) %.1f m from the nearest wall; scan of %zu beam ends; %zu detections\n", pose.x_m,
+              pose.y_m, static_cast<double>(best), merged.size(), cues.size());
+  ParticleSet particles = spread(level.floor_plan.grid, 10000, 1);
+  const BeamEndModel beam_end(grid, config.lidar.beam_end);
+  for (const size_t beams : {100UL, 1000UL}) {
+    const BeamEnds ends = subsample_beams(merged, beams);
+    for (const int threads : {1, 2}) {
+      ParallelBlocks pool(threads);
+      for (const SimdPath path : available_simd_paths()) {
+        char what[96];
+        std::snprintf(what, sizeof what, "beam-end, 10k x %zu beams, %d thread(s), %s", ends.size(), threads,
+                      to_string(path));
+        const double target = beams == 100 && threads == 1 ? 0.4 : beams == 1000 && threads == 2 ? 2.0 : 0.0;
+        const Timing t = time_it(reps, [&] {
+          particles.set_uniform_weights();
+          over_blocks(pool, particles.size(),
+                      [&](size_t b, size_t e) { beam_end.reweight(particles, b, e, ends, path); });
+        });
+        if (target > 0) {
+          report(what, t, target);
+        } else {
+          std::printf("%-58s median %7.3f ms  min %7.3f ms\n", what, t.median_ms, t.min_ms);
+        }
+      }
+    }
+  }
+  const auto t0 = Clock::now();
+  const LocalizerVisibility vis = load_localizer_visibility(
+      map, 0, config.semantic, std::filesystem::temp_directory_path() / "floorcue-bench-none.visibility", 2);
+  std::printf("visibility for the semantic model: %s in %.2f s\n", vis.from_cache ? "from cache" : "built",
+              ms_since(t0) / 1000);
+  std::filesystem::remove(std::filesystem::temp_directory_path() / "floorcue-bench-none.visibility");
+  const SemanticModel semantic(vis.masks, level.floor_plan.grid, config.semantic.model);
+  for (const int threads : {1, 2}) {
+    ParallelBlocks pool(threads);
+    char what[96];
+    std::snprintf(what, sizeof what, "semantic update, 10k x %zu detections, %d thread(s)", cues.size(), threads);
+    const Timing t = time_it(reps, [&] {
+      particles.set_uniform_weights();
+      over_blocks(pool, particles.size(), [&](size_t b, size_t e) { semantic.reweight(particles, b, e, cues); });
+    });
+    if (threads == 1) {
+      report(what, t, 0.29);
+    } else {
+      std::printf("%-58s median %7.3f ms  min %7.3f ms\n", what, t.median_ms, t.min_ms);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace floorcue
 
 int main(int argc, char** argv) {
   using namespace floorcue;
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  bool quick = false;
+  std::filesystem::path real_map;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quick") == 0) quick = true;
+    if (std::strcmp(argv[i], "--map") == 0 && i + 1 < argc) real_map = argv[++i];
+  }
+  if (!real_map.empty()) {
+    if (!is_maphisto_path(real_map)) {
+      std::printf("localizer_benchmark: %s is not a MAPhisto / hsmcl folder; nothing to measure\n",
+                  real_map.c_str());
+      return 0;
+    }
+    bench_real_map(real_map, quick ? 20 : 100);
+    return 0;
+  }
   const SemanticMap map = test::make_office_map(0.05);
   const auto t0 = Clock::now();
   const BearingMasks vis = test::brute_force_visibility(map);

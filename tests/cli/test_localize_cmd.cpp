@@ -1,6 +1,7 @@
 // floorcue localize and floorcue train-rooms, end to end.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -164,6 +165,33 @@ TEST(TrainRoomsCmd, TrainsFromGroundTruthAndHmclStartsInTheRightCategory) {
                    shell_quote(tmp / "rooms.knn.json") + " -o " + shell_quote(tmp / "e.tum"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("rooms of category \"kitchen\""), std::string::npos) << r.out;
+}
+
+// Issue 27: the same seed gives the same trajectory bytes on every SIMD path of the beam-end
+// kernel (FLOORCUE_SIMD) and on any thread count.
+TEST(LocalizeCmd, TheTrajectoryIsTheSameOnEverySimdPathAndThreadCount) {
+  TempDir tmp;
+  const fs::path map = test::source_dir() / "maps/demo-office/demo-office.floorcue.json";
+  ASSERT_EQ(run_floorcue("simulate " + shell_quote(map) + " --seed 4 --duration 20 -q -o " +
+                         shell_quote(tmp / "run.jsonl.gz"))
+                .exit_code,
+            0);
+  auto localize = [&](const std::string& simd, int threads) {
+    const fs::path tum = tmp / ("est-" + simd + "-" + std::to_string(threads) + ".tum");
+    const std::string cmd = "FLOORCUE_SIMD=" + simd + " " + shell_quote(test::cli_binary()) + " localize " +
+                            shell_quote(map) + " " + shell_quote(tmp / "run.jsonl.gz") +
+                            " --method smcl --particles 3000 --seed 2 --threads " + std::to_string(threads) +
+                            " -q -o " + shell_quote(tum) + " >/dev/null 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    return test::read_text(tum);
+  };
+  const std::string reference = localize("scalar", 1);
+  ASSERT_GT(reference.size(), 1000U);
+  for (const char* simd : {"scalar", "avx2", "avx512"}) {
+    for (int threads : {1, 2}) {
+      EXPECT_EQ(localize(simd, threads), reference) << simd << ", " << threads << " thread(s)";
+    }
+  }
 }
 
 }  // namespace
