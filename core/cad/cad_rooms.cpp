@@ -134,27 +134,6 @@ double parse_decimal(std::string digits) {
   return std::strtod(out.c_str(), nullptr);
 }
 
-// Appends code point `cp` as UTF-8.
-void append_utf8(std::string& out, unsigned long cp) {
-  if (cp < 0x80) {
-    out += static_cast<char>(cp);
-  } else if (cp < 0x800) {
-    out += static_cast<char>(0xC0 | (cp >> 6));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else if (cp < 0x10000) {
-    out += static_cast<char>(0xE0 | (cp >> 12));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else {
-    out += static_cast<char>(0xF0 | (cp >> 18));
-    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  }
-}
-
-bool is_hex(char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; }
-
 }  // namespace
 
 CadLabelText read_label_text(const std::string& text) {
@@ -185,31 +164,6 @@ CadLabelText read_label_text(const std::string& text) {
     out.name += (out.name.empty() ? "" : "\n") + trim_space(line);
   }
   if (!has_name) out.name.clear();
-  return out;
-}
-
-std::string decode_dxf_escapes(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '\\' && i + 6 < text.size() && (text[i + 1] == 'U' || text[i + 1] == 'u') &&
-        text[i + 2] == '+' && is_hex(text[i + 3]) && is_hex(text[i + 4]) && is_hex(text[i + 5]) &&
-        is_hex(text[i + 6])) {
-      append_utf8(out, std::strtoul(text.substr(i + 3, 4).c_str(), nullptr, 16));
-      i += 6;
-      continue;
-    }
-    if (text.compare(i, 2, "%%") == 0 && i + 2 < text.size()) {
-      const char c = static_cast<char>(std::tolower(static_cast<unsigned char>(text[i + 2])));
-      const char* replacement = c == 'c' ? "\u2300" : c == 'd' ? "\u00B0" : c == 'p' ? "\u00B1" : c == '%' ? "%" : nullptr;
-      if (replacement != nullptr) {
-        out += replacement;
-        i += 2;
-        continue;
-      }
-    }
-    out += text[i];
-  }
   return out;
 }
 

@@ -62,8 +62,4 @@ struct CadLabelText {
 // commas are read.
 [[nodiscard]] CadLabelText read_label_text(const std::string& text);
 
-// The DXF escapes GDAL leaves in TEXT and MTEXT content, as UTF-8: "\U+00E6" (and "\M+nXXXX"
-// is left alone), "%%c" / "%%d" / "%%p" (diameter, degree, plus-minus) and "%%%".
-[[nodiscard]] std::string decode_dxf_escapes(const std::string& text);
-
 }  // namespace floorcue

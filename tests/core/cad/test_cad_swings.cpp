@@ -187,14 +187,6 @@ TEST(CadLabelText, AreasAreReadNumbersAndDimensionsNameNothing) {
   EXPECT_EQ(read_label_text("m2 store").name, "m2 store");
 }
 
-TEST(CadLabelText, DxfEscapesBecomeUtf8) {
-  EXPECT_EQ(decode_dxf_escapes("F\\U+00E6llesrum"), "Fællesrum");
-  EXPECT_EQ(decode_dxf_escapes("K\\U+00F8kken"), "Køkken");
-  EXPECT_EQ(decode_dxf_escapes("45%%d"), "45\u00B0");
-  EXPECT_EQ(decode_dxf_escapes("\\U+00"), "\\U+00");  // cut short: left as it is
-  EXPECT_EQ(decode_dxf_escapes("100%%%"), "100%");
-}
-
 TEST(CadLayerGuess, LayerNamesInSeveralLanguagesSayWhatTheyHold) {
   const auto kind = [](const std::string& layer) {
     const std::vector<CadLayerWord> w = layer_name_words(layer);
