@@ -64,7 +64,7 @@ void collect_log(const std::filesystem::path& path, const LocalizerConfig& base,
                 const double c = std::cos(pose->yaw_rad), sn = std::sin(pose->yaw_rad);
                 double sum_sq = 0.0;
                 for (size_t k = 0; k < ends.size(); ++k) {
-                  const double bx = ends.x_m[k], by = ends.y_m[k];
+                  const auto bx = static_cast<double>(ends.x_m[k]), by = static_cast<double>(ends.y_m[k]);
                   const double x = pose->x_m + c * bx - sn * by;
                   const double y = pose->y_m + sn * bx + c * by;
                   const double d = beam_end.truncated_distance_m(x, y);
@@ -205,7 +205,7 @@ CalibrationResult calibrate(const CalibrationData& data, const LocalizerConfig& 
   double inlier_sq = 0.0;
   size_t inliers = 0;
   for (const float beam : data.beam_distance_m) {
-    const double d = beam;
+    const auto d = static_cast<double>(beam);
     if (d >= 0.999 * data.r_max_m) continue;
     inlier_sq += d * d;
     ++inliers;
@@ -310,7 +310,10 @@ CalibrationReport calibrate_by_tracking(const SemanticMap& map, const std::files
 
   // 1. The inflation, chosen on held-back data.
   std::filesystem::create_directories(scratch);
-  const auto [first, second] = halves(logs, scratch);
+  // Not a structured binding: clang 14 cannot capture one in the lambda below.
+  const auto split = halves(logs, scratch);
+  const std::vector<std::filesystem::path>& first = split.first;
+  const std::vector<std::filesystem::path>& second = split.second;
   const CalibrationResult first_fit = calibrate(collect_calibration_data(map, tracking.level, first, base), base);
   for (double a : options.alpha_factors) {
     for (double f : options.sigma_factors) report.search.push_back({a, f, {}});
