@@ -141,7 +141,7 @@ void register_calibrate(CLI::App& app, Runner& run) {
                   "The map the logs were recorded in (native, MAPhisto folder or map_server YAML)")
       ->required();
   sub->add_option("logs", o->logs, "Logs with odometry, LiDAR and ground truth")->required();
-  sub->add_option("-o,--output", o->output, "localizer.json to write: the base config with the fitted values")
+  sub->add_option("-o,--output", o->output, "localizer.json to write: the base config with the calibrated values that track better")
       ->required();
   sub->add_option("--config", o->config, "Base localizer.json (default: the defaults)");
   sub->add_option("--level", o->level, "Level id (default: the first)");
@@ -150,7 +150,8 @@ void register_calibrate(CLI::App& app, Runner& run) {
   sub->add_option("--track", o->track_std,
                   "Initial std SX,SY,SYAW around the first ground-truth pose (default 0.2,0.2,0.1)");
   sub->add_option("--threads", o->threads, "Tracking runs in parallel (default: all cores)");
-  sub->add_flag("--no-check", o->no_check, "Only fit and write the fitted values: no inflation search, no check that they track better");
+  sub->add_flag("--no-check", o->no_check,
+                "Only fit and write the fitted values: no inflation search, no check that they track better");
   sub->add_flag("-q,--quiet", o->quiet, "No notes on stderr");
   sub->callback([o, &run] { run = [o] { return run_calibrate(*o); }; });
 }
