@@ -47,12 +47,8 @@ void print_score(const char* label, const TrackingScore& t) {
               100 * t.lost, t.success, t.runs);
 }
 
-int run_calibrate(const CalibrateOptions& o) {
-  const SemanticMap map = load_localization_map(o.map);
-  const size_t level = level_index(map, o.level);
-  const LocalizerConfig base = o.config.empty() ? LocalizerConfig{} : load_localizer_config(o.config);
-  const std::vector<std::filesystem::path> logs(o.logs.begin(), o.logs.end());
-  const CalibrationResult fit = calibrate(collect_calibration_data(map, level, logs, base), base);
+// The fit on the whole logs, as the first lines of the output.
+void print_fit(const CalibrationResult& fit, const LocalizerConfig& base) {
   const OmniMotionConfig& a = fit.omni;
   std::printf("samples:   %zu motion updates, %zu scans (%zu beams) at the true pose\n", fit.motion_samples,
               fit.scans, fit.beams);
@@ -71,7 +67,16 @@ int run_calibrate(const CalibrateOptions& o) {
               "r_max); was %.4f\n",
               fit.sigma_obs_m, fit.sigma_inliers_m, fit.sigma_obs_m > fit.sigma_inliers_m ? ", raised to one map cell" : "",
               fit.sigma_ml_m, 100 * fit.beams_at_r_max, base.lidar.beam_end.sigma_obs_m);
+}
+
+int run_calibrate(const CalibrateOptions& o) {
+  const SemanticMap map = load_localization_map(o.map);
+  const size_t level = level_index(map, o.level);
+  const LocalizerConfig base = o.config.empty() ? LocalizerConfig{} : load_localizer_config(o.config);
+  const std::vector<std::filesystem::path> logs(o.logs.begin(), o.logs.end());
   if (o.no_check) {
+    const CalibrationResult fit = calibrate(collect_calibration_data(map, level, logs, base), base);
+    print_fit(fit, base);
     write_file_atomic(o.output, dump_canonical(to_json(calibrated_config(base, fit))));
     std::printf("wrote %s (the fitted values, not checked by tracking)\n", o.output.c_str());
     return kExitOk;
@@ -84,6 +89,10 @@ int run_calibrate(const CalibrateOptions& o) {
   tracking.threads = o.threads;
   CalibrationSearchOptions search;
   if (!o.quiet) search.on_progress = [](const std::string& line) { std::cerr << line << "...\n"; };
+  search.on_fit = [&](const CalibrationResult& fit) {
+    print_fit(fit, base);
+    std::fflush(stdout);
+  };
   const TempDir scratch("floorcue-calibrate");
   const CalibrationReport r = calibrate_by_tracking(map, o.map, logs, base, tracking, scratch.path(), search);
   std::printf("inflation: alphas x%g, sigma x%g, chosen by tracking the second halves (fitted on the first):\n",

@@ -265,38 +265,28 @@ TrackingScore track_logs(const SemanticMap& map, const std::filesystem::path& ma
   const EvaluationResult r = run_evaluation(map, map_path, logs, e);
   TrackingScore t;
   double sum_sq = 0.0;
+  double lost = 0.0;
   for (const EvaluatedRun& run : r.results) {
     ++t.runs;
     t.success += run.metrics.success ? 1 : 0;
     const double ate = run.metrics.ate_m.value_or(std::numeric_limits<double>::infinity());
     sum_sq += ate * ate;
-    t.lost += run.metrics.convergence_s ? run.metrics.diverged_fraction : 1.0;
+    lost += run.metrics.convergence_s ? run.metrics.diverged_fraction : 1.0;
   }
-  t.lost = (t.lost - 1.0) / std::max(1, t.runs);
-  t.ate_m = t.runs > 0 ? std::sqrt(sum_sq / t.runs) : std::numeric_limits<double>::infinity();
+  if (t.runs > 0) {
+    t.lost = lost / t.runs;
+    t.ate_m = std::sqrt(sum_sq / t.runs);
+  }
   return t;
 }
 
-namespace {
-
-// Each log cut at the middle of its ground truth's time span: the first halves and the
-// second halves, written into `scratch`.
-std::pair<std::vector<std::filesystem::path>, std::vector<std::filesystem::path>> halves(
-    const std::vector<std::filesystem::path>& logs, const std::filesystem::path& scratch) {
-  std::vector<std::filesystem::path> first, second;
-  for (size_t i = 0; i < logs.size(); ++i) {
-    const LogTruth truth = read_log_truth(logs[i]);
-    const double mid = 0.5 * (truth.span.start_s + truth.span.end_s);
-    const std::string stem = std::to_string(i) + "-" + log_stem(logs[i]);
-    first.push_back(scratch / (stem + "-first.jsonl"));
-    second.push_back(scratch / (stem + "-second.jsonl"));
-    write_log_span(logs[i], -std::numeric_limits<double>::infinity(), mid, first.back());
-    write_log_span(logs[i], mid, std::numeric_limits<double>::infinity(), second.back());
-  }
-  return {first, second};
+void split_at_middle(const std::filesystem::path& log, const std::filesystem::path& first,
+                     const std::filesystem::path& second) {
+  const LogTruth truth = read_log_truth(log);
+  const double mid = 0.5 * (truth.span.start_s + truth.span.end_s);
+  (void)write_log_span(log, -std::numeric_limits<double>::infinity(), mid, first);
+  (void)write_log_span(log, mid, std::numeric_limits<double>::infinity(), second);
 }
-
-}  // namespace
 
 CalibrationReport calibrate_by_tracking(const SemanticMap& map, const std::filesystem::path& map_path,
                                         const std::vector<std::filesystem::path>& logs, const LocalizerConfig& base,
@@ -307,13 +297,17 @@ CalibrationReport calibrate_by_tracking(const SemanticMap& map, const std::files
   };
   CalibrationReport report;
   report.fit = calibrate(collect_calibration_data(map, tracking.level, logs, base), base);
+  if (options.on_fit) options.on_fit(report.fit);
 
   // 1. The inflation, chosen on held-back data.
   std::filesystem::create_directories(scratch);
-  // Not a structured binding: clang 14 cannot capture one in the lambda below.
-  const auto split = halves(logs, scratch);
-  const std::vector<std::filesystem::path>& first = split.first;
-  const std::vector<std::filesystem::path>& second = split.second;
+  std::vector<std::filesystem::path> first, second;
+  for (size_t i = 0; i < logs.size(); ++i) {
+    const std::string stem = std::to_string(i) + "-" + log_stem(logs[i]);
+    first.push_back(scratch / (stem + "-first.jsonl"));
+    second.push_back(scratch / (stem + "-second.jsonl"));
+    split_at_middle(logs[i], first.back(), second.back());
+  }
   const CalibrationResult first_fit = calibrate(collect_calibration_data(map, tracking.level, first, base), base);
   for (double a : options.alpha_factors) {
     for (double f : options.sigma_factors) report.search.push_back({a, f, {}});

@@ -141,6 +141,11 @@ struct TrackingScore {
                                        const std::vector<std::filesystem::path>& logs,
                                        const LocalizerConfig& config, const TrackingSettings& settings);
 
+// `log` cut at the middle of its ground truth's time span: the records before it into `first`,
+// the others into `second` (floorcue::Error for a log without ground truth).
+void split_at_middle(const std::filesystem::path& log, const std::filesystem::path& first,
+                     const std::filesystem::path& second);
+
 struct CalibrationCandidate {
   double alpha_factor = 1.0;
   double sigma_factor = 1.0;
@@ -169,6 +174,7 @@ struct CalibrationSearchOptions {
   // this (a change must earn its place).
   double min_gain_m = 0.001;
   std::function<void(const std::string&)> on_progress;  // one line per stage (stderr)
+  std::function<void(const CalibrationResult&)> on_fit;  // the fit on the whole logs, before the search
 };
 
 // The whole procedure of `floorcue calibrate`:

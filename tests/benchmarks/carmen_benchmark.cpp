@@ -27,7 +27,6 @@
 #include "core/localization/localizer.hpp"
 #include "core/localization/replay.hpp"
 #include "core/log/log_reader.hpp"
-#include "core/log/log_span.hpp"
 #include "core/log/tum_trajectory.hpp"
 
 namespace fs = std::filesystem;
@@ -155,10 +154,7 @@ int main(int argc, char** argv) {
       for (const std::string& run : a.runs) {
         const fs::path dir = a.data / run;
         const SemanticMap map = semantic_map_from_map_server(dir / "map.yaml");
-        const LogTruth truth = read_log_truth(dir / "log.jsonl.gz");
-        const double mid = 0.5 * (truth.span.start_s + truth.span.end_s);
-        (void)write_log_span(dir / "log.jsonl.gz", truth.span.start_s, mid, tmp / "first.jsonl");
-        (void)write_log_span(dir / "log.jsonl.gz", mid, truth.span.end_s + 1.0, tmp / "second.jsonl");
+        split_at_middle(dir / "log.jsonl.gz", tmp / "first.jsonl", tmp / "second.jsonl");
         calibrate_row(run, "whole, whole", map, dir / "map.yaml", dir / "log.jsonl.gz", dir / "log.jsonl.gz", base,
                       tmp);
         calibrate_row(run, "first half, second half", map, dir / "map.yaml", tmp / "first.jsonl",

@@ -5,9 +5,8 @@
 #include <filesystem>
 
 #include "core/common/json_text.hpp"
-#include "core/eval/log_truth.hpp"
+#include "core/eval/calibration.hpp"
 #include "core/localization/localizer_config.hpp"
-#include "core/log/log_span.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace floorcue {
@@ -43,9 +42,7 @@ TEST(CalibrateCmd, KeepsTheBaseAndExitsOneWhenNothingTracksBetter) {
   FLOORCUE_REQUIRE_SHARED_DATA("carmen");
   test::TempDir tmp;
   const fs::path log = carmen("fhw") / "log.jsonl.gz";
-  const LogTruth truth = read_log_truth(log);
-  (void)write_log_span(log, truth.span.start_s, 0.5 * (truth.span.start_s + truth.span.end_s),
-                       tmp / "first.jsonl");
+  split_at_middle(log, tmp / "first.jsonl", tmp / "second.jsonl");
   const auto r = run_floorcue("calibrate -q " + shell_quote(carmen("fhw") / "map.yaml") + " " +
                               shell_quote(tmp / "first.jsonl") + " -o " + shell_quote(tmp / "localizer.json"));
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;

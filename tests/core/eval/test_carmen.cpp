@@ -15,7 +15,6 @@
 #include "core/localization/localization_map.hpp"
 #include "core/localization/localizer.hpp"
 #include "core/log/log_reader.hpp"
-#include "core/log/log_span.hpp"
 #include "core/log/tum_trajectory.hpp"
 #include "tests/support/test_support.hpp"
 
@@ -73,12 +72,9 @@ TEST_P(CarmenRun, CalibratedOnTheFirstHalfTracksTheSecondAtLeastAsWell) {
   const std::filesystem::path dir = run_dir(GetParam());
   const SemanticMap map = semantic_map_from_map_server(dir / "map.yaml");
   test::TempDir tmp;
-  const LogTruth truth = read_log_truth(dir / "log.jsonl.gz");
-  const double mid = 0.5 * (truth.span.start_s + truth.span.end_s);
   const auto first = tmp / "first.jsonl";
   const auto second = tmp / "second.jsonl";
-  (void)write_log_span(dir / "log.jsonl.gz", truth.span.start_s, mid, first);
-  (void)write_log_span(dir / "log.jsonl.gz", mid, truth.span.end_s + 1.0, second);
+  split_at_middle(dir / "log.jsonl.gz", first, second);
   const LocalizerConfig defaults;
   TrackingSettings t;
   const CalibrationReport report = calibrate_by_tracking(map, dir / "map.yaml", {first}, defaults, t, tmp / "scratch");
