@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/common/error.hpp"
-#include "core/localization/pose2.hpp"
+#include "core/common/pose2.hpp"
 
 namespace floorcue::cli {
 

@@ -4,7 +4,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/localization/pose2.hpp"
+#include "core/common/pose2.hpp"
 #include "core/log/log_records.hpp"
 #include "core/log/tum_trajectory.hpp"
 

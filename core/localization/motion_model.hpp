@@ -2,7 +2,7 @@
 
 #include <variant>
 
-#include "core/localization/pose2.hpp"
+#include "core/common/pose2.hpp"
 #include "core/localization/random.hpp"
 
 namespace floorcue {

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/localization/pose2.hpp"
+#include "core/common/pose2.hpp"
 
 namespace floorcue {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "core/localization/pose2.hpp"
+#include "core/common/pose2.hpp"
 #include "core/log/atomic_stream.hpp"
 
 namespace floorcue {

@@ -6,7 +6,7 @@
 
 #include <Eigen/Geometry>
 
-#include "core/localization/pose2.hpp"
+#include "core/common/pose2.hpp"
 #include "core/rosbag/ros_messages.hpp"
 
 namespace floorcue::rosbag {

@@ -3,7 +3,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/localization/pose2.hpp"
+#include "core/common/pose2.hpp"
 #include "core/localization/random.hpp"
 #include "core/map/geometry.hpp"
 #include "core/map/occupancy_grid.hpp"

@@ -1,4 +1,4 @@
-#include "core/localization/pose2.hpp"
+#include "core/common/pose2.hpp"
 #include "tests/support/test_support.hpp"
 
 #include <gtest/gtest.h>
