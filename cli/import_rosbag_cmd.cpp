@@ -16,6 +16,7 @@
 #include "core/common/error.hpp"
 #include "core/log/log_writer.hpp"
 #include "core/rosbag/bag_import.hpp"
+#include "core/sim/sensor_rig.hpp"
 
 namespace floorcue::cli {
 
@@ -67,7 +68,11 @@ int run_import_rosbag(const RosbagOptions& o) {
   options.base_frame = o.base_frame;
   options.class_names = class_names(o.classes);
   options.notes = "imported from " + std::filesystem::path(o.bag).filename().string();
-  if (!o.rig.empty()) options.rig = sim::load_sensor_rig(o.rig);
+  if (!o.rig.empty()) {
+    const sim::SensorRig rig = sim::load_sensor_rig(o.rig);
+    options.rig_lidars = rig.lidars;
+    options.rig_cameras = rig.cameras;
+  }
   const rosbag::BagImport imported = rosbag::import_bag(*bag, o.bag, options);
   for (const std::string& w : imported.warnings) std::cerr << "warning: " << w << "\n";
   LogWriter writer(o.output, imported.header);

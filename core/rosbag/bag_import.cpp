@@ -194,8 +194,7 @@ Pose2 Importer::mount(const std::string& sensor, const std::string& frame, bool 
 }
 
 CameraInfo Importer::camera(const std::string& id, const std::string& frame) const {
-  if (o_.rig)
-    if (const CameraInfo* c = rig_sensor(o_.rig->cameras, id)) return *c;
+  if (const CameraInfo* c = rig_sensor(o_.rig_cameras, id)) return *c;
   for (const auto& [topic, info] : camera_infos_) {
     const bool same_frame = !frame.empty() && info.header.frame_id == frame;
     if (!same_frame && topic.rfind("/" + id + "/", 0) != 0) continue;
@@ -234,7 +233,7 @@ BagImport Importer::finish() {
   out.header.notes = o_.notes;
   for (std::size_t i = 0; i < scans_.size(); ++i) {
     ScanStream& s = scans_[i];
-    const LidarInfo* fixed = o_.rig ? rig_sensor(o_.rig->lidars, s.lidar.id) : nullptr;
+    const LidarInfo* fixed = rig_sensor(o_.rig_lidars, s.lidar.id);
     s.lidar.pose = fixed ? fixed->pose : mount(s.lidar.id, s.frame_id, false);
     out.header.lidars.push_back(s.lidar);
     for (ScanRecord& r : s.scans) {

@@ -1,13 +1,11 @@
 #pragma once
 
 #include <filesystem>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/log/log_records.hpp"
 #include "core/rosbag/bag_reader.hpp"
-#include "core/sim/sensor_rig.hpp"
 
 namespace floorcue::rosbag {
 
@@ -24,7 +22,10 @@ struct BagImportOptions {
   std::string odom_topic;                // nav_msgs/Odometry
   std::vector<TopicSpec> detections;     // vision_msgs/Detection2DArray, nmcl_msgs/YoloCombinedArray
   std::string ground_truth_topic;        // optional: PoseStamped, PoseWithCovarianceStamped, Odometry
-  std::optional<sim::SensorRig> rig;     // sensors of the same id take their pose (and intrinsics) from here
+  // Mounts (and intrinsics) that override the bag's: sensors of the same id take them from here
+  // (`--rig`: the lidars and cameras of a sensor-rig file).
+  std::vector<LidarInfo> rig_lidars;
+  std::vector<CameraInfo> rig_cameras;
   std::string base_frame = "base_link";  // the frame the sensor mounts are expressed in
   std::vector<std::string> class_names;  // class index -> name, for detectors that send indices
   std::string robot;                     // header free text

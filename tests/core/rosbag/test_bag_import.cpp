@@ -76,10 +76,12 @@ TEST(RosbagImport, SensorWithoutMountIsAnErrorUnlessTheRigGivesIt) {
   o.base_frame = "robot";
   EXPECT_THAT(import_error(ros2_bag(), o),
               HasSubstr("sensor front_laser: no transform from robot to its frame \"front_laser\""));
-  o.rig = sim::youbot_rig();  // same sensor ids as the simulated log
+  const sim::SensorRig rig = sim::youbot_rig();  // same sensor ids as the simulated log
+  o.rig_lidars = rig.lidars;
+  o.rig_cameras = rig.cameras;
   const rosbag::BagImport imported = import(ros2_bag(), o);
-  EXPECT_EQ(imported.header.lidars[1].pose, o.rig->lidars[1].pose);
-  EXPECT_EQ(imported.header.cameras[3], o.rig->cameras[3]);
+  EXPECT_EQ(imported.header.lidars[1].pose, rig.lidars[1].pose);
+  EXPECT_EQ(imported.header.cameras[3], rig.cameras[3]);
   // --list: topics, normalized types and counts
   const std::unique_ptr<rosbag::BagReader> bag = rosbag::open_bag(ros2_bag());
   const auto scan = std::find_if(bag->topics().begin(), bag->topics().end(),
