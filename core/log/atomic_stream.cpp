@@ -53,7 +53,9 @@ AtomicStream::AtomicStream(const std::filesystem::path& path, bool gzip, size_t 
     return;
   }
   // Window 15 + 16: a gzip wrapper (header with mtime 0, so the same bytes give the same file).
-  if (deflateInit2(&state_->z, 6, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
+  // Level 1 (deflate's fast match search): on a simulated log the default level 6 spent 12x the
+  // time for files 17 % smaller, and was 45 % of `floorcue simulate`'s time.
+  if (deflateInit2(&state_->z, Z_BEST_SPEED, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
     throw Error("cannot start gzip compression", {path_.string()});
   }
   state_->z_open = true;
