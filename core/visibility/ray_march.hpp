@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -105,29 +106,100 @@ template <class Visit, class MaxJump>
   }
 }
 
-// The union of the labels a ray from free cell (col, row) sees, kBlockedLabel cleared.
-[[nodiscard]] inline CellLabel cast_labels(const VisibilityRaster& raster, const RayDirection& d,
-                                           double range_cells, int col, int row) {
-  CellLabel seen = raster.labels[raster.index(col, row)];
-  const CellLabel* labels = raster.labels.data();
+// The march of one direction, unrolled once: every ray of a direction starts at a cell centre,
+// so the sequence of steps (x, y or through a corner) is the same from every start cell, and
+// only the start differs. A step ends in the state cell n vertical-edge and m horizontal-edge
+// crossings from the start; a corner step first visits the two cells beside the corner,
+// (n, m-1) then (n-1, m), as march_ray does. Marching a precomputed path saves the crossing
+// arithmetic of every step and the division of every jump: a jump over a skip square of radius
+// r is two table lookups, the first step whose state leaves the square.
+struct RayPath {
+  struct Step {
+    int32_t offset = 0;  // of the state cell from the start, in a raster of the path's stride
+    int32_t n = 0;       // crossings after this step
+    int32_t m = 0;
+    int32_t corner = 0;  // 1: a corner step
+  };
+  int32_t corner_a = 0;  // offsets of the two cells beside a corner from the step's state cell
+  int32_t corner_b = 0;
+  std::vector<Step> steps;  // in order; ends where march_ray ends for range (or at max_steps)
+  // first_n[v]: the first step whose n is at least v (steps.size() when none), v = 0 ..
+  // the last step's n + 1; first_m the same for m.
+  std::vector<uint32_t> first_n;
+  std::vector<uint32_t> first_m;
+};
+
+// The path of direction `d` up to `range_cells` (<= 0: unlimited, then at most max_steps
+// steps) in a raster whose rows are `stride` cells apart.
+[[nodiscard]] RayPath ray_path(const RayDirection& d, double range_cells, int max_steps, int stride);
+
+// A raster's labels and skip field with a border of one blocked cell around them, so that a
+// ray stops on the border instead of testing the grid's bounds at every cell. Label is the
+// raster's CellLabel, or uint16_t when no label has a slot above 14 (a quarter of the memory
+// the rays read); the blocked bit is then bit 15.
+template <class Label>
+struct BorderedRaster {
+  static constexpr Label kBlocked = Label{1} << (8 * sizeof(Label) - 1);
+  int stride = 0;  // width + 2
+  std::vector<Label> labels;
+  std::vector<uint8_t> skip;
+
+  explicit BorderedRaster(const VisibilityRaster& raster)
+      : stride(raster.width + 2),
+        labels(static_cast<size_t>(stride) * static_cast<size_t>(raster.height + 2), kBlocked),
+        skip(labels.size(), 0) {
+    for (int row = 0; row < raster.height; ++row) {
+      for (int col = 0; col < raster.width; ++col) {
+        const CellLabel l = raster.labels[raster.index(col, row)];
+        labels[index(col, row)] =
+            static_cast<Label>(((l & kBlockedLabel) != 0 ? kBlocked : Label{0}) | static_cast<Label>(l & ~kBlockedLabel));
+        skip[index(col, row)] = raster.skip[raster.index(col, row)];
+      }
+    }
+  }
+  [[nodiscard]] size_t index(int col, int row) const {
+    return static_cast<size_t>(row + 1) * static_cast<size_t>(stride) + static_cast<size_t>(col + 1);
+  }
+};
+
+// The union of the labels a ray from free cell (col, row) sees, the blocked bit cleared: the
+// same cells, in the same order, as march_ray with the raster's skip field.
+template <class Label>
+[[nodiscard]] inline CellLabel cast_labels(const BorderedRaster<Label>& raster, const RayPath& path, int col, int row) {
+  constexpr Label kBlocked = BorderedRaster<Label>::kBlocked;
+  const Label* labels = raster.labels.data();
   const uint8_t* skip = raster.skip.data();
-  const int w = raster.width;
-  const int h = raster.height;
-  march_ray(
-      d, range_cells, col, row,
-      [&](int c, int r) {
-        if (static_cast<unsigned>(c) >= static_cast<unsigned>(w) ||
-            static_cast<unsigned>(r) >= static_cast<unsigned>(h)) {
-          return RayStep::kStop;
-        }
-        const CellLabel l = labels[static_cast<size_t>(r) * static_cast<size_t>(w) + static_cast<size_t>(c)];
-        seen |= l;
-        return (l & kBlockedLabel) != 0 ? RayStep::kStop : RayStep::kContinue;
-      },
-      [&](int c, int r) -> int64_t {
-        return skip[static_cast<size_t>(r) * static_cast<size_t>(w) + static_cast<size_t>(c)] - 1;
-      });
-  return seen & ~kBlockedLabel;
+  const RayPath::Step* steps = path.steps.data();
+  const auto count = static_cast<uint32_t>(path.steps.size());
+  const int64_t last_n = static_cast<int64_t>(path.first_n.size()) - 1;
+  const int64_t last_m = static_cast<int64_t>(path.first_m.size()) - 1;
+  const auto start = static_cast<ptrdiff_t>(raster.index(col, row));
+  ptrdiff_t at = start;
+  Label seen = labels[at];
+  int32_t n = 0;
+  int32_t m = 0;
+  uint32_t g = 0;
+  for (;;) {
+    const int r = skip[at] - 1;
+    if (r >= 1) {
+      g = std::min(path.first_n[static_cast<size_t>(std::min<int64_t>(n + r + 1, last_n))],
+                   path.first_m[static_cast<size_t>(std::min<int64_t>(m + r + 1, last_m))]);
+    }
+    if (g >= count) break;
+    const RayPath::Step& s = steps[g++];
+    at = start + s.offset;
+    if (s.corner != 0) {
+      const Label beside = labels[at + path.corner_a] | labels[at + path.corner_b];
+      seen |= beside;
+      if ((beside & kBlocked) != 0) break;
+    }
+    const Label l = labels[at];
+    seen |= l;
+    if ((l & kBlocked) != 0) break;
+    n = s.n;
+    m = s.m;
+  }
+  return static_cast<CellLabel>(seen & static_cast<Label>(~kBlocked));
 }
 
 }  // namespace floorcue

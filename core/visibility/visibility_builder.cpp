@@ -5,6 +5,7 @@
 #include <bit>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "core/common/little_endian.hpp"
@@ -44,8 +45,29 @@ struct Context {
   int bins = 0;
   int present_bytes = 0;
   int mask_bytes = 0;
+  std::vector<RayPath> paths;  // of each direction, up to the range or across the grid
+  // The raster with its border, in 16-bit labels when its classes fit (else 64-bit).
+  std::optional<BorderedRaster<uint16_t>> narrow;
+  std::optional<BorderedRaster<CellLabel>> wide;
+
+  [[nodiscard]] CellLabel cast(const RayPath& path, int col, int row) const {
+    return narrow ? cast_labels(*narrow, path, col, row) : cast_labels(*wide, path, col, row);
+  }
 };
 
+Context make_context(const VisibilityRaster& raster, int bins, double range_cells, int present_bytes, int mask_bytes) {
+  Context cx{raster, ray_directions(bins), range_cells, bins, present_bytes, mask_bytes, {}, {}, {}};
+  for (const RayDirection& d : cx.directions)
+    cx.paths.push_back(ray_path(d, cx.range_cells, raster.width + raster.height + 2, raster.width + 2));
+  CellLabel present = 0;
+  for (CellLabel l : raster.labels) present |= l & ~kBlockedLabel;
+  if (present < BorderedRaster<uint16_t>::kBlocked) {
+    cx.narrow.emplace(raster);
+  } else {
+    cx.wide.emplace(raster);
+  }
+  return cx;
+}
 
 size_t record_length(const uint8_t* record, const Context& cx) {
   return static_cast<size_t>(cx.present_bytes) +
@@ -97,24 +119,32 @@ std::pair<int, int> band_rows(int band, int height) {
 }  // namespace
 
 void VisibilityBuilder::compute_all(VisibilityMap& vis, const VisibilityRaster& raster, int threads) {
-  const Context cx{raster, ray_directions(vis.bins_), vis.max_range_m_ / vis.resolution_, vis.bins_,
-                   vis.present_bytes_, vis.mask_bytes_};
+  const Context cx = make_context(raster, vis.bins_, vis.max_range_m_ / vis.resolution_, vis.present_bytes_,
+                                  vis.mask_bytes_);
   const int bands = (vis.height_ + VisibilityMap::kBandRows - 1) / VisibilityMap::kBandRows;
   vis.offsets_.assign(raster.labels.size(), VisibilityMap::kEmptyCell);
   vis.bands_.assign(static_cast<size_t>(bands), {});
   parallel_tasks(bands, threads, [&](int band) {
     std::vector<uint8_t> blob;
-    CellLabel seen[kMaxVisibilityBins];
+    // A row at a time, one direction at a time: the rays of one direction from neighbouring
+    // cells are parallel and a cell apart, so they read the same cache lines of the labels
+    // (all directions of one cell, then the next cell, read lines all over the map).
+    const auto bins = static_cast<size_t>(cx.bins);
+    std::vector<CellLabel> seen(static_cast<size_t>(vis.width_) * bins);
     const auto [first, end] = band_rows(band, vis.height_);
     for (int row = first; row < end; ++row) {
+      for (size_t k = 0; k < bins; ++k) {
+        const RayPath& path = cx.paths[k];
+        for (int col = 0; col < vis.width_; ++col) {
+          if ((raster.labels[raster.index(col, row)] & kBlockedLabel) != 0) continue;
+          seen[static_cast<size_t>(col) * bins + k] = cx.cast(path, col, row);
+        }
+      }
       for (int col = 0; col < vis.width_; ++col) {
         const size_t i = raster.index(col, row);
         if ((raster.labels[i] & kBlockedLabel) != 0) continue;
-        for (int k = 0; k < cx.bins; ++k) {
-          seen[k] = cast_labels(raster, cx.directions[static_cast<size_t>(k)], cx.range_cells, col, row);
-        }
         const size_t at = blob.size();
-        if (append_record(seen, cx, blob)) vis.offsets_[i] = static_cast<uint32_t>(at);
+        if (append_record(&seen[static_cast<size_t>(col) * bins], cx, blob)) vis.offsets_[i] = static_cast<uint32_t>(at);
       }
     }
     finish_band(blob);
@@ -146,8 +176,8 @@ std::vector<uint64_t> affected_pairs(const Context& cx, const std::vector<GridBo
 
 void VisibilityBuilder::recompute(VisibilityMap& vis, const VisibilityRaster& raster,
                                   const std::vector<GridBox>& changed, int threads) {
-  const Context cx{raster, ray_directions(vis.bins_), vis.max_range_m_ / vis.resolution_, vis.bins_,
-                   vis.present_bytes_, vis.mask_bytes_};
+  const Context cx = make_context(raster, vis.bins_, vis.max_range_m_ / vis.resolution_, vis.present_bytes_,
+                                  vis.mask_bytes_);
   const std::vector<uint64_t> keys = affected_pairs(cx, changed, threads);
   // Group by band: per band the affected cells in order, each with its bins.
   std::vector<std::vector<std::pair<uint32_t, BinMask>>> per_band(vis.bands_.size());
@@ -180,7 +210,7 @@ void VisibilityBuilder::recompute(VisibilityMap& vis, const VisibilityRaster& ra
         const int row = static_cast<int>(i / row_width);
         for (int k = 0; k < cx.bins; ++k) {
           if (cells[next].second.test(k)) {
-            seen[k] = cast_labels(raster, cx.directions[static_cast<size_t>(k)], cx.range_cells, col, row);
+            seen[k] = cx.cast(cx.paths[static_cast<size_t>(k)], col, row);
           }
         }
         ++next;

@@ -77,6 +77,24 @@ TEST(VisibilityReference, GeneratedBuildingAgreesWith72BinsAndRange) {
   expect_agreement(map, {.bins = 128, .max_range_m = 0.0}, "generated building");
 }
 
+// More than 15 modelled classes with objects: the builder's rays read the raster's 64-bit labels
+// instead of its 16-bit copy (core/visibility/ray_march.hpp, BorderedRaster).
+TEST(VisibilityReference, GeneratedBuildingWithTwentyClassesAgrees) {
+  SemanticMap map = synthetic_building({.width_px = 240, .height_px = 200, .objects = 90, .seed = 5});
+  const ObjectClass base = map.classes[static_cast<size_t>(map.class_index("table"))];
+  int extra = 0;
+  for (size_t i = 0; i < map.levels[0].objects.size(); i += 3) {
+    ObjectClass c = base;
+    c.name = "extra-" + std::to_string(extra++ % 20);
+    if (map.class_index(c.name) < 0) map.classes.push_back(c);
+    map.levels[0].objects[i].class_name = c.name;
+  }
+  int modelled = 0;
+  for (const ObjectClass& c : map.classes) modelled += c.dynamic ? 0 : 1;
+  ASSERT_GE(modelled, 30);
+  expect_agreement(map, {}, "generated building, 20 more classes");
+}
+
 TEST(VisibilityReference, JMapAgrees) {
   FLOORCUE_REQUIRE_SHARED_DATA("hsmcl-jmap");
   const SemanticMap map = import_maphisto(shared_data_dir() / "hsmcl-jmap").map;
