@@ -93,7 +93,7 @@ void add_log_cases(std::vector<BadInputCase>& out) {
         write_file(dir / "run.jsonl.gz", bytes.substr(0, bytes.size() / 2));
         return dir / "run.jsonl.gz";
       },
-      "<tmp>/run.jsonl.gz:986: cannot read log: unexpected end of file (truncated or corrupt compressed "
+      "<tmp>/run.jsonl.gz:994: cannot read log: unexpected end of file (truncated or corrupt compressed "
       "file?)");
   add(
       kLog, "first line is not the header",
