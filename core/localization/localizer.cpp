@@ -13,6 +13,7 @@ namespace {
 
 constexpr uint64_t kMainStream = 1;
 constexpr uint64_t kMotionStream = 2;
+constexpr uint64_t kKldStream = 3;
 
 MotionModel make_motion_model(const MotionSection& m) {
   // The section's floor replaces the model's own.
@@ -174,12 +175,18 @@ bool Localizer::resample_if_needed() {
   const KldConfig& kld = config_.resampling.kld;
   std::vector<size_t> keep;
   size_t total = config_.particles;
-  if (kld.enabled) {
-    keep = kld_resample(particles_, kld, config_.particles, rng_);
+  // KLD-sampling assumes the particles represent the belief; while augmented MCL injects, the
+  // observations say they do not (a kidnapped robot), and the search needs the whole set.
+  const bool shrink = kld.enabled && !augmented_wants;
+  if (shrink) {
+    // Its own stream: where KLD keeps every particle, the filter draws exactly what it draws
+    // without KLD-sampling, so results change only where the set shrinks.
+    Rng draws = Rng::for_stream(config_.seed, kKldStream, stats_.resamplings);
+    keep = kld_resample(particles_, kld, config_.particles, draws);
     total = keep.size();
   }
   const auto injected = std::min(total, static_cast<size_t>(std::llround(inject * static_cast<double>(total))));
-  if (kld.enabled) {
+  if (shrink && total < config_.particles) {
     keep.resize(total - injected);  // the draws are in random order: a prefix is a sample too
   } else {
     keep = low_variance_resample(particles_.weight, total - injected, rng_);

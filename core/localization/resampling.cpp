@@ -59,12 +59,15 @@ size_t kld_sample_bound(size_t k, double epsilon, double z) {
 
 std::vector<size_t> kld_resample(const ParticleSet& particles, const KldConfig& config, size_t max_count,
                                  Rng& rng) {
-  std::vector<size_t> out;
   const size_t n = particles.size();
-  if (n == 0 || max_count == 0) return out;
-  std::vector<double> cumulative(n);
-  double sum = 0.0;
-  for (size_t i = 0; i < n; ++i) cumulative[i] = sum += particles.weight[i];
+  if (n == 0 || max_count == 0) return {};
+  // A low-variance sample of the most particles, in random order: every prefix of it is a
+  // sample of the belief too (drawn without replacement from a stratified one, so with less
+  // variance than i.i.d. draws).
+  std::vector<double> weights = particles.weight;
+  normalize_weights(weights);
+  std::vector<size_t> out = low_variance_resample(weights, max_count, rng);
+  for (size_t i = out.size(); i > 1; --i) std::swap(out[i - 1], out[rng.below(i)]);
   const auto bin = [&](size_t i) {
     // 21 bits each: bins of 0.5 m cover +-500 km, and yaw has at most 36 + 1 bins.
     const auto q = [](double v, double size) {
@@ -73,17 +76,16 @@ std::vector<size_t> kld_resample(const ParticleSet& particles, const KldConfig& 
     return q(particles.x_m[i], config.bin_xy_m) << 42 | q(particles.y_m[i], config.bin_xy_m) << 21 |
            q(particles.yaw_rad[i], config.bin_yaw_rad);
   };
+  // Fox's loop over that sample: stop once the count reaches the bound of the bins seen so far.
   std::unordered_set<uint64_t> bins;
   size_t limit = std::min(max_count, std::max<size_t>(config.min_particles, 1));
-  while (out.size() < limit) {
-    const double u = rng.uniform() * sum;
-    const size_t i = std::min<size_t>(
-        static_cast<size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), u) - cumulative.begin()), n - 1);
-    out.push_back(i);
-    if (bins.insert(bin(i)).second) {
+  size_t count = 0;
+  for (; count < limit; ++count) {
+    if (bins.insert(bin(out[count])).second) {
       limit = std::min(max_count, std::max(config.min_particles, kld_sample_bound(bins.size(), config.epsilon, config.z)));
     }
   }
+  out.resize(count);
   return out;
 }
 

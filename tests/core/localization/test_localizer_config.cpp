@@ -29,7 +29,9 @@ TEST(LocalizerConfig, DefaultsAreTableTwoWhereRealRunsAgreeAndDocumentedWhereNot
   EXPECT_DOUBLE_EQ(c.update.min_distance_m, 0.1);
   EXPECT_DOUBLE_EQ(c.update.min_rotation_rad, 0.03);
   EXPECT_DOUBLE_EQ(c.resampling.min_effective_fraction, 0.5);
+  // KLD-sampling off; when on, never below the 2,000 particles of tracking (docs/localizer.md).
   EXPECT_FALSE(c.resampling.kld.enabled);
+  EXPECT_EQ(c.resampling.kld.min_particles, 2000U);
   EXPECT_DOUBLE_EQ(c.semantic.model.outlier_probability, 0.05);
   EXPECT_TRUE(c.semantic.gate_on_motion);
   EXPECT_DOUBLE_EQ(c.rooms.uniform_fraction, 0.1);

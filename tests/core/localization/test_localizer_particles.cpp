@@ -41,6 +41,33 @@ Pose2 spread(const ParticleSet& p) {
   return {std::sqrt(vx / (n - 1)), std::sqrt(vy / (n - 1)), std::sqrt(vyaw / (n - 1))};
 }
 
+// KLD-sampling draws from its own stream: where the set keeps every
+// particle (here never more than min_particles), the filter draws exactly what plain
+// low-variance resampling draws, so the estimates are bit for bit the same.
+TEST(LocalizerKld, WhereTheSetKeepsEveryParticleTheRunIsThatOfPlainResampling) {
+  const auto records =
+      simulate_office_route({{6.0, 4.0}, {6.0, 5.5}, {5.0, 5.5}, {5.0, 3.5}}, std::numbers::pi / 2);
+  std::vector<std::vector<Pose2>> estimates;
+  size_t resamplings = 0;
+  for (bool kld : {true, false}) {
+    LocalizerConfig c;
+    c.method = Method::kSmcl;
+    c.particles = 2000;
+    c.seed = 5;
+    ASSERT_EQ(c.resampling.kld.min_particles, 2000U);  // the default
+    c.resampling.kld.enabled = kld;
+    Localizer loc(office_world().map, 0, office_world().rig, c, &office_world().visibility);
+    std::vector<Pose2>& e = estimates.emplace_back();
+    loc.on_update = [&](const FilterUpdate&) { e.push_back(loc.estimate().pose); };
+    for (const LogRecord& r : records) loc.process(r);
+    loc.finish();
+    resamplings = loc.stats().resamplings;
+  }
+  ASSERT_GT(resamplings, 5U);
+  ASSERT_GT(estimates[0].size(), 20U);
+  EXPECT_EQ(estimates[0], estimates[1]);
+}
+
 TEST(LocalizerKld, ManyParticlesWhileGlobalFewWhileTrackingAndTheStatsSayHowMany) {
   // Global smcl in office B (the semantic cues pick it over the congruent office A).
   const auto records =
