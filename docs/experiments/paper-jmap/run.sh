@@ -36,19 +36,26 @@ sequences=(
   "S05 -11.5,-9.5 105" "S06 -4.0,-7.5 106"  "S07 8.0,-20.0 107"  "S08 -1.5,-20.5 108"
   "S09 6.0,-13.0 109"  "S10 -2.7,-14.0 110" "S11 -8.0,-18.0 111"
 )
+# The simulations are independent (each has its own seed), so they run $threads at a time.
+running=0
+simulate() {
+  if ((running >= threads)); then wait -n; running=$((running - 1)); fi
+  "$floorcue" simulate "$out/jmap.floorcue.json" --world "$here/world.json" "$@" &
+  running=$((running + 1))
+}
 logs=()
 for s in "${sequences[@]}"; do
   read -r name start seed <<<"$s"
-  "$floorcue" simulate "$out/jmap.floorcue.json" --world "$here/world.json" --start "$start" --seed "$seed" \
-    --duration "$duration" --random-route 12 -q -o "$out/logs/$name.jsonl.gz" >"$out/logs/$name.txt"
+  simulate --start "$start" --seed "$seed" --duration "$duration" --random-route 12 -q \
+    -o "$out/logs/$name.jsonl.gz" >"$out/logs/$name.txt"
   logs+=("$out/logs/$name.jsonl.gz")
 done
 training=()
 for seed in 201 202 203 204 205; do
-  "$floorcue" simulate "$out/jmap.floorcue.json" --world "$here/world.json" --seed "$seed" --duration "$duration" \
-    --random-route 12 -q -o "$out/training/T$seed.jsonl.gz" >/dev/null
+  simulate --seed "$seed" --duration "$duration" --random-route 12 -q -o "$out/training/T$seed.jsonl.gz" >/dev/null
   training+=("$out/training/T$seed.jsonl.gz")
 done
+while ((running > 0)); do wait -n; running=$((running - 1)); done
 "$floorcue" train-rooms "$out/jmap.floorcue.json" "${training[@]}" -o "$out/rooms.knn.json" >"$out/training/train-rooms.txt"
 echo "simulated ${#logs[@]} sequences and ${#training[@]} training runs in $(( $(date +%s) - start_s )) s" >&2
 
