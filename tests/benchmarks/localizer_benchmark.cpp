@@ -3,6 +3,7 @@
 //   beam-end update, 10,000 particles x 100 beams, 1 thread         <= 1.5 ms
 //   whole filter step at 10,000 particles, 2 threads                <= 3 ms
 //   replay of a 10-minute synthetic log at 10,000 particles         >= 50x real time
+//   replay while tracking (from the first pose), 10,000 and 2,000 particles  >= 500x real time
 // Usage: localizer_benchmark [--quick]   (--quick: a 1-minute log, fewer repetitions)
 //        localizer_benchmark --map DIR [--quick]
 // Prints its figures; it is not a test.
@@ -182,6 +183,24 @@ void bench_replay(const SemanticMap& map, const BearingMasks& vis, const LogHead
                 "(target >= 50x); %zu lidar + %zu semantic updates\n",
                 threads, s.wall_s, s.log_duration_s(), s.real_time_factor(), loc.stats().lidar_updates,
                 loc.stats().semantic_updates);
+  }
+  // Tracking (issue 27: >= 500x real time): smcl started around the log's first pose, as
+  // `evaluate --track` starts it, at the localizer's default 10,000 particles and at the 2,000
+  // the CARMEN tracking runs use, on 2 threads.
+  for (size_t particles : {size_t{10000}, size_t{2000}}) {
+    LocalizerConfig c;
+    c.method = Method::kSmcl;
+    c.particles = particles;
+    c.threads = 2;
+    c.initial_pose = InitialPose{traj.front(), {0.2, 0.2, 0.1}};
+    LogReader reader(log_path);
+    Localizer loc(map, 0, reader.header(), c, &vis);
+    ReplayOptions ro;
+    ro.tum_path = dir / "est.tum";
+    const ReplaySummary s = replay_log(reader, loc, ro);
+    std::printf("replay while tracking, smcl, %zu particles, 2 threads: %.2f s wall for %.0f s of log = %.1fx real "
+                "time (target >= 500x)\n",
+                particles, s.wall_s, s.log_duration_s(), s.real_time_factor());
   }
   std::filesystem::remove_all(dir);
 }
