@@ -77,4 +77,12 @@ size_t level_index(const SemanticMap& map, const std::string& level) {
   throw Error("the map has no level \"" + level + "\"");
 }
 
+void rebase_floor_plan_images(SemanticMap& map, const std::filesystem::path& out_file) {
+  const std::filesystem::path out_dir = std::filesystem::absolute(out_file).parent_path();
+  for (Level& level : map.levels) {
+    const std::filesystem::path image = std::filesystem::absolute(map.base_dir() / level.floor_plan.image);
+    level.floor_plan.image = std::filesystem::relative(image, out_dir).generic_string();
+  }
+}
+
 }  // namespace floorcue::cli

@@ -32,6 +32,10 @@ void refuse_to_overwrite_floor_plan(const std::filesystem::path& out, const std:
 void refuse_to_overwrite_floor_plans(const std::filesystem::path& out, const SemanticMap& map,
                                      const std::string& what);
 
+// Rewrites every level's floor plan reference so that it stays valid when the map is written
+// to `out_file`, in another folder perhaps.
+void rebase_floor_plan_images(SemanticMap& map, const std::filesystem::path& out_file);
+
 // The index of the level with id `level` (--level); "" = the first. Error when absent.
 [[nodiscard]] size_t level_index(const SemanticMap& map, const std::string& level);
 

@@ -24,15 +24,6 @@ struct RoomsSegmentOptions {
   RoomSegmentationConfig config;
 };
 
-// Floor plan references stay valid when the map is written into another folder.
-void rebase_images(SemanticMap& map, const fs::path& out_file) {
-  const fs::path out_dir = fs::absolute(out_file).parent_path();
-  for (Level& level : map.levels) {
-    const fs::path image = fs::absolute(map.base_dir() / level.floor_plan.image);
-    level.floor_plan.image = fs::relative(image, out_dir).generic_string();
-  }
-}
-
 void print_summary(const SemanticMap& map, const std::vector<size_t>& old_counts, std::ostream& out) {
   for (const Level& level : map.levels) {
     const size_t i = static_cast<size_t>(&level - map.levels.data());
@@ -65,7 +56,7 @@ int run_rooms_segment(const RoomsSegmentOptions& o) {
     save_semantic_map(map, map.path);
     std::cout << map.path.string() << ": rewritten\n";
   } else if (!o.out.empty()) {
-    rebase_images(map, o.out);
+    rebase_floor_plan_images(map, o.out);
     save_semantic_map(map, o.out);
     std::cout << o.out << ": written\n";
   } else {
