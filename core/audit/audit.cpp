@@ -58,19 +58,54 @@ void associate_rays(const Observations& obs, const OccupancyGrid& grid, const Au
   }
 }
 
-void estimate_tracks(const Observations& obs, const AuditConfig& c, std::vector<ObjectTrack>& tracks) {
+// Per ray of the track, the sample points of its rectangle (at the current estimate) that its
+// camera sees past the walls: a camera sees only that part of an object standing by a wall.
+std::vector<unsigned> visible_sample_points(const Observations& obs, const OccupancyGrid& grid, const ObjectTrack& t,
+                                            const AuditConfig& c) {
+  std::vector<unsigned> out;
+  out.reserve(t.rays.size());
+  for (int i : t.rays) {
+    const Point2& eye = obs.rays[static_cast<size_t>(i)].origin_m;
+    unsigned mask = 0;
+    for (int k = 0; k < 9; ++k) {
+      const Point2 p = t.estimate_m + Point2((k / 3 - 1) * t.half_m.x(), (k % 3 - 1) * t.half_m.y());
+      if (in_line_of_sight(grid, eye, p, c.sample_point_tolerance_m)) mask |= 1U << k;
+    }
+    out.push_back(mask);
+  }
+  return out;
+}
+
+void estimate_tracks(const Observations& obs, const OccupancyGrid& grid, const AuditConfig& c,
+                     std::vector<ObjectTrack>& tracks) {
   for (ObjectTrack& t : tracks) {
     t.pinned = false;
     if (static_cast<int>(t.rays.size()) < 3) {
       t.estimate_m = t.mapped_m;
       continue;
     }
-    t.tri = triangulate(obs.rays, t.rays, t.mapped_m, t.half_m, c.triangulation);
+    t.tri = triangulate(obs.rays, t.rays, t.mapped_m, t.half_m, c.triangulation,
+                        visible_sample_points(obs, grid, t, c));
     // Farther than the gate from its mapped place the object would have been associated
     // with none of these rays: it is another object of the class, seen along the same line.
     t.pinned = enough_evidence(evidence_of(obs, t.tri.inliers), c) && t.tri.max_sd_m() <= c.max_position_sd_m &&
                (t.tri.position_m - t.mapped_m).norm() <= c.association_gate_m;
     t.estimate_m = t.pinned && !t.fixed ? t.tri.position_m : t.mapped_m;
+  }
+}
+
+// Two objects of a class pinned to one place are one object seen: it is the one mapped nearer
+// (the other is then free to be found elsewhere, or missing).
+void unpin_duplicates(std::vector<ObjectTrack>& tracks, const AuditConfig& c) {
+  for (ObjectTrack& a : tracks) {
+    for (ObjectTrack& b : tracks) {
+      if (&a == &b || !a.pinned || !b.pinned || a.class_index != b.class_index) continue;
+      if ((a.estimate_m - b.estimate_m).norm() > c.refine_gate_m) continue;
+      ObjectTrack& farther =
+          (a.mapped_m - a.estimate_m).norm() > (b.mapped_m - b.estimate_m).norm() ? a : b;
+      farther.pinned = false;
+      farther.estimate_m = farther.mapped_m;
+    }
   }
 }
 
@@ -269,7 +304,8 @@ AuditResult audit_map(const SemanticMap& map, size_t level_index, const std::vec
   // estimate, and the narrower gate then takes back rays of neighbours of the same class.
   for (int round = 0; round < c.association_rounds; ++round) {
     associate_rays(obs, grid, c, tracks);
-    estimate_tracks(obs, c, tracks);
+    estimate_tracks(obs, grid, c, tracks);
+    unpin_duplicates(tracks, c);
   }
   associate_rays(obs, grid, c, tracks);
 

@@ -47,6 +47,8 @@ struct AuditConfig {
   double image_edge_px = 3.0;
   // A wall this much in front of a place (metres along the ray) hides it from the camera.
   double occlusion_tolerance_m = 0.3;
+  // The same for the sample points of an object's rectangle (the part a camera sees of it).
+  double sample_point_tolerance_m = 0.1;
   // Evidence a finding needs, consistent over time: detections in this many frames (camera
   // images at distinct times), from this many viewpoints (0.5 m cells of the camera) whose
   // bearings spread over at least this angle (a triangulation from one direction is not one).

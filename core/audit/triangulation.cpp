@@ -25,6 +25,11 @@ double Triangulation::max_sd_m() const {
 }
 
 AngularExtent angular_extent(const BearingRay& ray, const Point2& centre, const Eigen::Vector2d& half_m) {
+  return angular_extent(ray, centre, half_m, kAllSamplePoints);
+}
+
+AngularExtent angular_extent(const BearingRay& ray, const Point2& centre, const Eigen::Vector2d& half_m,
+                             unsigned visible) {
   if (std::abs(centre.x() - ray.origin_m.x()) < half_m.x() && std::abs(centre.y() - ray.origin_m.y()) < half_m.y())
     return {1.0, -1.0};
   // Relative to the direction of the centre, so that no corner's angle wraps around.
@@ -33,9 +38,11 @@ AngularExtent angular_extent(const BearingRay& ray, const Point2& centre, const 
   AngularExtent e{0.0, 0.0};
   if (half_m.x() > 0.0 || half_m.y() > 0.0) {
     e = {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-    for (const double sx : {-1.0, 1.0}) {
-      for (const double sy : {-1.0, 1.0}) {
-        const Point2 d = dc + Point2(sx * half_m.x(), sy * half_m.y());
+    if ((visible & kAllSamplePoints) == 0) visible = kAllSamplePoints;
+    for (int k = 0; k < 9; ++k) {
+      if ((visible >> k & 1U) == 0) continue;
+      {
+        const Point2 d = dc + Point2((k / 3 - 1) * half_m.x(), (k % 3 - 1) * half_m.y());
         const double a = wrap_angle(std::atan2(d.y(), d.x()) - towards);
         e.lo_rad = std::min(e.lo_rad, a);
         e.hi_rad = std::max(e.hi_rad, a);
@@ -52,22 +59,25 @@ double ray_sigma_rad(const BearingRay& ray, const TriangulationConfig& config) {
 }
 
 Triangulation triangulate(const std::vector<BearingRay>& rays, const std::vector<int>& use, const Point2& start,
-                          const Eigen::Vector2d& half_m, const TriangulationConfig& config) {
+                          const Eigen::Vector2d& half_m, const TriangulationConfig& config,
+                          const std::vector<unsigned>& visible) {
   const double c = config.cauchy_scale;
   const double prior_info = 1.0 / (config.prior_sigma_m * config.prior_sigma_m);
   constexpr double kStep = 1e-4;  // m, for the residuals' derivatives (central differences)
   Point2 p = start;
   Eigen::Matrix2d h = Eigen::Matrix2d::Identity() * prior_info;
+  unsigned mask = kAllSamplePoints;
   const auto residual = [&](const BearingRay& r, const Point2& q, double sigma, bool& ok) {
-    const AngularExtent e = angular_extent(r, q, half_m);
+    const AngularExtent e = angular_extent(r, q, half_m, mask);
     ok = ok && !e.empty();
     return e.bisector_rad() / sigma;
   };
   for (int it = 0; it < config.iterations; ++it) {
     h = Eigen::Matrix2d::Identity() * prior_info;
     Eigen::Vector2d g = prior_info * (p - start);
-    for (int i : use) {
-      const BearingRay& r = rays[static_cast<size_t>(i)];
+    for (size_t u = 0; u < use.size(); ++u) {
+      const BearingRay& r = rays[static_cast<size_t>(use[u])];
+      mask = visible.empty() ? kAllSamplePoints : visible[u];
       if (along_ray_m(r, p) <= 0.0) continue;
       const double sigma = ray_sigma_rad(r, config);
       bool ok = true;
@@ -90,9 +100,10 @@ Triangulation triangulate(const std::vector<BearingRay>& rays, const std::vector
   Triangulation out;
   out.position_m = p;
   out.covariance_m2 = h.inverse();
-  for (int i : use) {
+  for (size_t u = 0; u < use.size(); ++u) {
+    const int i = use[u];
     const BearingRay& r = rays[static_cast<size_t>(i)];
-    const AngularExtent e = angular_extent(r, p, half_m);
+    const AngularExtent e = angular_extent(r, p, half_m, visible.empty() ? kAllSamplePoints : visible[u]);
     if (along_ray_m(r, p) > 0.0 && !e.empty() &&
         std::abs(e.bisector_rad()) <= config.inlier_sigmas * ray_sigma_rad(r, config)) {
       out.inliers.push_back(i);

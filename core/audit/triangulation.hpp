@@ -38,6 +38,12 @@ struct AngularExtent {
   [[nodiscard]] bool empty() const { return lo_rad > hi_rad; }
 };
 [[nodiscard]] AngularExtent angular_extent(const BearingRay& ray, const Point2& centre, const Eigen::Vector2d& half_m);
+// The same over the points of a 3 x 3 grid on the rectangle (corners, side midpoints, centre;
+// bit 3 i + j is x offset i - 1, y offset j - 1 in half sides) that `visible` has set: what a
+// camera sees of an object partly hidden by a wall. visible = 0 or kAllSamplePoints: the corners.
+inline constexpr unsigned kAllSamplePoints = 0x1FF;
+[[nodiscard]] AngularExtent angular_extent(const BearingRay& ray, const Point2& centre, const Eigen::Vector2d& half_m,
+                                           unsigned visible);
 
 // The angular noise of one ray's cone centre: config's sigma, and a share of the cone's width
 // (a partly hidden object's cone centre misses the object's bisector by up to half of it).
@@ -57,9 +63,11 @@ struct Triangulation {
 // residuals ray - bisector of the object's angular extent (in units of ray_sigma_rad), started
 // at `start` and pulled weakly towards it by a Gaussian prior of config.prior_sigma_m. Rays
 // from inside the object, or that point away from it, get no weight.
+// `visible` (empty, or one entry per entry of `use`) says which sample points of the object
+// each ray's camera sees (angular_extent).
 [[nodiscard]] Triangulation triangulate(const std::vector<BearingRay>& rays, const std::vector<int>& use,
                                         const Point2& start, const Eigen::Vector2d& half_m,
-                                        const TriangulationConfig& config);
+                                        const TriangulationConfig& config, const std::vector<unsigned>& visible = {});
 
 // Where the lines of two rays cross, when they do in front of both and are not within
 // `min_angle_rad` of parallel.

@@ -76,7 +76,11 @@ TEST(Triangulate, LargeObjectsAreCentredByTheirAngularExtent) {
     use.push_back(i);
   }
   const Triangulation t = triangulate(rays, use, {5.5, 4.5}, half, TriangulationConfig{});
-  EXPECT_LT((t.position_m - centre).norm(), 0.01);
+  // Noise-free rays; what is left is the weak prior's pull towards the start, 0.7 m away.
+  EXPECT_LT((t.position_m - centre).norm(), 0.03);
+  // The centre's bearing instead of the bisector would be off by more.
+  const Triangulation as_point = triangulate(rays, use, {5.5, 4.5}, Eigen::Vector2d::Zero(), TriangulationConfig{});
+  EXPECT_GT((as_point.position_m - centre).norm(), 0.1);
 }
 
 TEST(IntersectRays, CrossInFrontOnly) {
