@@ -1,5 +1,6 @@
 // floorcue audit: the map checked against what the robot saw in logs (issue 22, docs/audit.md).
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -33,6 +34,7 @@ struct AuditOptions {
   std::string level;
   double min_confidence = AuditConfig{}.apply_confidence;
   uint64_t seed = AuditConfig{}.seed;
+  bool check = false;
   bool quiet = false;
 };
 
@@ -89,7 +91,10 @@ int run_audit(const AuditOptions& o) {
   write_file_atomic(dir / "report.md", audit_report_markdown(result, o.map, "audit.png", o.min_confidence));
   print_audit_summary(result, o.output);
   if (!o.write_map.empty()) write_audited_map(map, result, o);
-  return result.findings.empty() ? kExitOk : kExitFindings;
+  if (!o.check) return kExitOk;
+  const bool confident = std::any_of(result.findings.begin(), result.findings.end(),
+                                     [&](const Finding& f) { return f.confidence >= o.min_confidence; });
+  return confident ? kExitFindings : kExitOk;
 }
 
 void register_audit(CLI::App& app, Runner& run) {
@@ -97,7 +102,7 @@ void register_audit(CLI::App& app, Runner& run) {
   CLI::App* sub = app.add_subcommand(
       "audit",
       "Check a map against logs: objects moved, missing or not mapped, from the detections seen along the "
-      "logs' poses; report and a proposed fix (docs/audit.md). Exit 1 when there are findings");
+      "logs' poses; report and a proposed fix (docs/audit.md)");
   sub->add_option("map", o->map, "A map (NAME.floorcue.json) or a MAPhisto folder")->required();
   sub->add_option("logs", o->logs, "Logs (.jsonl or .jsonl.gz) with detections and scans")->required();
   sub->add_option("-o,--output", o->output, "Report folder (report.md, report.json, audit.png)")->required();
@@ -109,6 +114,7 @@ void register_audit(CLI::App& app, Runner& run) {
   sub->add_option("--min-confidence", o->min_confidence,
                   "Findings of at least this confidence are applied by --write-map (default 0.9)");
   sub->add_option("--seed", o->seed, "Seed of the search for unmapped objects (default 1)");
+  sub->add_flag("--check", o->check, "Exit 1 when a finding reaches --min-confidence (for CI)");
   sub->add_flag("-q,--quiet", o->quiet, "No notes on stderr");
   sub->callback([o, &run] { run = [o] { return run_audit(*o); }; });
 }

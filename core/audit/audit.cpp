@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <utility>
 
 #include <Eigen/Dense>
 
@@ -109,11 +110,20 @@ void unpin_duplicates(std::vector<ObjectTrack>& tracks, const AuditConfig& c) {
   }
 }
 
-// Frames in which the camera saw the object's mapped centre: inside a camera's field of view,
-// within visible_range_m and in line of sight.
-int expected_frames(const Observations& obs, const OccupancyGrid& grid, const Point2& at, const AuditConfig& c) {
-  int n = 0;
+// Frames in which a camera had the object in view (the visibility rule of Sec. III-D for the
+// camera's pose): its centre inside the field of view within visible_range_m, and at least two
+// of its sample points (the centre alone for a point) in line of sight. And from how many
+// views (0.5 m cells of the camera).
+struct InView {
+  int frames = 0;
+  int views = 0;
+};
+InView frames_in_view(const Observations& obs, const OccupancyGrid& grid, const Point2& at,
+                      const Eigen::Vector2d& half_m, const AuditConfig& c) {
+  InView out;
+  std::set<std::pair<long, long>> views;
   constexpr double kMargin = 0.05;  // rad: a centre at the image edge shows half the object
+  const bool point = half_m.x() <= 0.0 && half_m.y() <= 0.0;
   for (const AuditFrame& f : obs.frames) {
     for (const CameraView& cam : f.cameras) {
       const Point2 eye(cam.pose_m.x_m, cam.pose_m.y_m);
@@ -122,12 +132,23 @@ int expected_frames(const Observations& obs, const OccupancyGrid& grid, const Po
       if (dist < c.min_range_m || dist > c.visible_range_m) continue;
       const double b = wrap_angle(std::atan2(d.y(), d.x()) - cam.pose_m.yaw_rad);
       if (b > cam.left_rad - kMargin || b < cam.right_rad + kMargin) continue;
-      if (!in_line_of_sight(grid, eye, at, c.occlusion_tolerance_m)) continue;
-      ++n;
+      int seen = 0;
+      if (point) {
+        seen = in_line_of_sight(grid, eye, at, c.occlusion_tolerance_m) ? 2 : 0;
+      } else {
+        for (int k = 0; k < 9 && seen < 2; ++k) {
+          const Point2 p = at + Point2((k / 3 - 1) * half_m.x(), (k % 3 - 1) * half_m.y());
+          if (in_line_of_sight(grid, eye, p, c.sample_point_tolerance_m)) ++seen;
+        }
+      }
+      if (seen < 2) continue;
+      ++out.frames;
+      views.emplace(std::lround(std::floor(eye.x() / 0.5)), std::lround(std::floor(eye.y() / 0.5)));
       break;
     }
   }
-  return n;
+  out.views = static_cast<int>(views.size());
+  return out;
 }
 
 int distinct_frames(const Observations& obs, const std::vector<int>& rays) {
@@ -212,7 +233,8 @@ std::vector<RayCluster> find_clusters(const Observations& obs, const OccupancyGr
     }
     const Evidence e = evidence_of(obs, support);
     bool ok = enough_evidence(e, c) && tri.max_sd_m() <= c.max_position_sd_m &&
-              e.frames >= c.min_detection_rate * expected_frames(obs, grid, tri.position_m, c);
+              e.frames >= c.min_detection_rate *
+                              frames_in_view(obs, grid, tri.position_m, Eigen::Vector2d::Zero(), c).frames;
     for (const ObjectTrack& t : tracks) {
       const double d = (t.estimate_m - tri.position_m).norm();
       if (t.class_index == cls && t.pinned && d < c.refine_gate_m) ok = false;  // a mapped object's rays
@@ -360,8 +382,9 @@ AuditResult audit_map(const SemanticMap& map, size_t level_index, const std::vec
 
   for (size_t k = 0; k < tracks.size(); ++k) {
     const ObjectTrack& t = tracks[k];
+    const InView in_view = frames_in_view(obs, grid, t.mapped_m, t.half_m, c);
     AuditedObject ao{t.object->id, t.object->class_name, t.object->rect.normalized(), distinct_frames(obs, t.rays),
-                     expected_frames(obs, grid, t.mapped_m, c), std::nullopt, 0.0};
+                     in_view.frames, std::nullopt, 0.0};
     if (t.pinned || relocated[k]) {
       const Triangulation& tri = t.pinned ? t.tri : relocated[k]->tri;
       const Evidence e = t.pinned ? evidence_of(obs, t.tri.inliers) : relocated[k]->evidence;
@@ -370,7 +393,7 @@ AuditResult audit_map(const SemanticMap& map, size_t level_index, const std::vec
       if (!t.pinned) ao.frames = e.frames;
       const Finding f = moved_finding(t, level, tri, e, c);
       if (f.confidence > 0.0) result.findings.push_back(f);
-    } else if (ao.expected_frames >= c.min_expected_frames &&
+    } else if (ao.expected_frames >= c.min_expected_frames && in_view.views >= 2 * c.min_views &&
                ao.frames <= c.max_detected_fraction * ao.expected_frames) {
       Finding f;
       f.kind = FindingKind::kMissing;

@@ -39,11 +39,15 @@ TEST(AuditCmd, ReportsAndWritesAnAuditedMapThatLintsNoWorse) {
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   const auto r = run_floorcue("audit " + shell_quote(audit_demo_map()) + " " + shell_quote(tmp / "run.jsonl.gz") + " -o " +
                               shell_quote(tmp / "audit") + " --write-map " + shell_quote(tmp / "audited.floorcue.json"));
-  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("findings:"), std::string::npos) << r.out;
   const nlohmann::ordered_json report = nlohmann::ordered_json::parse(test::read_text(tmp / "audit/report.json"));
   EXPECT_TRUE(schema_violations(report, "audit-report.schema.json").empty());
-  EXPECT_EQ(r.exit_code, report["findings"].empty() ? 0 : 1);
+  // --check: exit 1 when a finding reaches the confidence (0 reaches every one).
+  ASSERT_FALSE(report["findings"].empty());
+  const std::string again = "audit " + shell_quote(audit_demo_map()) + " " + shell_quote(tmp / "run.jsonl.gz") +
+                            " -q --check -o " + shell_quote(tmp / "again");
+  EXPECT_EQ(run_floorcue(again + " --min-confidence 0").exit_code, 1);
   EXPECT_TRUE(fs::file_size(tmp / "audit/audit.png") > 1000);
   EXPECT_NE(test::read_text(tmp / "audit/report.md").find("audit.png"), std::string::npos);
   // Canonical, in another folder than the map and still finding its floor plan, no worse lint.
