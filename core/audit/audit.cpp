@@ -32,6 +32,8 @@ bool enough_evidence(const Evidence& e, const AuditConfig& c) {
   return e.frames >= c.min_frames && e.views >= c.min_views && e.bearing_spread_rad >= c.min_bearing_spread_rad;
 }
 
+bool cone_overlaps(const BearingRay& r, const Point2& centre, const Eigen::Vector2d& half_m, const AuditConfig& c);
+
 // Each ray goes to the object of its class whose current place lies nearest to its line,
 // within the gate, in front of the camera within range and not behind a wall (Sec. III-D's
 // rule: a ray does not see through an occupied cell).
@@ -51,6 +53,9 @@ void associate_rays(const Observations& obs, const OccupancyGrid& grid, const Au
                    t.half_m.norm());
       const double gate = t.pinned ? c.refine_gate_m : c.association_gate_m;
       if (perp > gate || perp >= best_d) continue;
+      // Once pinned, a large object takes only the rays whose cone overlaps it: its gate would
+      // otherwise take in a neighbour of the class, and the two cross in front of both.
+      if (t.pinned && !cone_overlaps(r, t.estimate_m, t.half_m, c)) continue;
       if (!in_line_of_sight(grid, r.origin_m, t.estimate_m, c.occlusion_tolerance_m)) continue;
       best = &t;
       best_d = perp;
