@@ -18,7 +18,7 @@ Json rect_json(const Rect& r) {
   return Json::array({audit_round(r.x_min_m), audit_round(r.y_min_m), audit_round(r.x_max_m), audit_round(r.y_max_m)});
 }
 
-Json finding_json(const Finding& f, size_t index) {
+Json audit_finding_json(const Finding& f, size_t index) {
   Json j;
   j["id"] = "F" + std::to_string(index + 1);
   j["kind"] = to_string(f.kind);
@@ -100,7 +100,7 @@ Json audit_report_json(const AuditResult& result, const std::string& map_file, c
   for (size_t i = 0; i < result.findings.size(); ++i) {
     const Finding& f = result.findings[i];
     counts[to_string(f.kind)] = counts[to_string(f.kind)].get<int>() + 1;
-    j["findings"].push_back(finding_json(f, i));
+    j["findings"].push_back(audit_finding_json(f, i));
   }
   j["summary"] = counts;
   j["objects"] = Json::array();
