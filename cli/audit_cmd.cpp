@@ -108,8 +108,11 @@ void register_audit(CLI::App& app, Runner& run) {
   sub->add_option("-o,--output", o->output, "Report folder (report.md, report.json, audit.png)")->required();
   sub->add_option("--write-map", o->write_map,
                   "Write the map with the confident findings applied here (canonical, atomic)");
+  // One value per --poses, so that a log after it is not taken for a second one.
   sub->add_option("--poses", o->poses,
-                  "LOG=EST.tum: the poses of LOG from a trajectory instead of its ground truth (repeatable)");
+                  "LOG=EST.tum: the poses of LOG from a trajectory instead of its ground truth (repeatable)")
+      ->allow_extra_args(false)
+      ->take_all();
   sub->add_option("--level", o->level, "Level id the logs were recorded on (default: the first)");
   sub->add_option("--min-confidence", o->min_confidence,
                   "Findings of at least this confidence are applied by --write-map (default 0.9)");

@@ -102,5 +102,20 @@ TEST(AuditCmd, PosesForALogNotGivenAreRefused) {
   EXPECT_NE(r.err.find("--poses"), std::string::npos) << r.err;
 }
 
+// --poses takes one value each time: a log after it stays a log, and each log gets its own.
+TEST(AuditCmd, PosesTakeOneValueEachAndNameTheTrajectoryInTheReport) {
+  TempDir tmp;
+  test::write_text(tmp / "a.jsonl", audit_lines({kAuditHeader, kAuditScan, kAuditDetections, kAuditTruth}));
+  test::write_text(tmp / "est.tum", "0.2 2.0 6.3 0 0 0 0 1\n");
+  const std::string log = (tmp / "a.jsonl").string();
+  const auto r = run_floorcue("audit " + shell_quote(audit_demo_map()) + " --poses " +
+                              shell_quote(log + "=" + (tmp / "est.tum").string()) + " " + shell_quote(log) +
+                              " -q -o " + shell_quote(tmp / "out"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto report = nlohmann::ordered_json::parse(test::read_text(tmp / "out/report.json"));
+  EXPECT_EQ(report["logs"][0]["poses"], (tmp / "est.tum").string());
+  EXPECT_EQ(report["logs"][0]["frames"], 1);
+}
+
 }  // namespace
 }  // namespace floorcue
