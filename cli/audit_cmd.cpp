@@ -43,12 +43,13 @@ void print_audit_summary(const AuditResult& r, const std::string& dir) {
   for (const Finding& f : r.findings) ++counts[static_cast<int>(f.kind)];
   int frames = 0;
   for (const AuditedLog& l : r.logs) frames += l.frames;
-  std::printf("audited:   level %s, %zu objects, %zu log(s), %d frames\n", r.level_id.c_str(), r.objects.size(),
-              r.logs.size(), frames);
+  std::printf("audited:   level %s, %zu objects, %zu log(s), %d frames\n", r.level_id.c_str(),
+              r.objects.size(), r.logs.size(), frames);
   std::printf("findings:  %d moved, %d missing, %d unmapped\n", counts[0], counts[1], counts[2]);
   for (size_t i = 0; i < r.findings.size(); ++i) {
     const Finding& f = r.findings[i];
-    const std::string what = f.object_id == 0 ? "new " + f.class_name : f.class_name + " #" + std::to_string(f.object_id);
+    const std::string what =
+        f.object_id == 0 ? "new " + f.class_name : f.class_name + " #" + std::to_string(f.object_id);
     std::printf("  F%zu %-8s %-18s at (%.2f, %.2f), %d frames, confidence %.2f\n", i + 1, to_string(f.kind),
                 what.c_str(), f.location_m.x(), f.location_m.y(), f.evidence.frames, f.confidence);
   }
@@ -71,14 +72,15 @@ int run_audit(const AuditOptions& o) {
   if (!o.quiet) print_import_warnings(loaded, std::cerr);
   const SemanticMap& map = loaded.map;
   const size_t level = level_index(map, o.level);
-  if (!(o.min_confidence >= 0.0 && o.min_confidence <= 1.0)) throw Error("--min-confidence must be in [0, 1]");
+  if (!(o.min_confidence >= 0.0 && o.min_confidence <= 1.0))
+    throw Error("--min-confidence must be in [0, 1]");
   const std::map<std::string, std::string> tum = parse_pose_assignments(o.poses, o.logs);
   std::vector<AuditLog> logs;
   for (const std::string& log : o.logs) {
     if (!o.quiet) std::cerr << "reading " << log << "\n";
     const auto it = tum.find(log);
-    logs.push_back(read_audit_log(log, it == tum.end() ? std::nullopt
-                                                       : std::optional<std::filesystem::path>(it->second)));
+    logs.push_back(read_audit_log(
+        log, it == tum.end() ? std::nullopt : std::optional<std::filesystem::path>(it->second)));
   }
   AuditConfig config;
   config.apply_confidence = o.min_confidence;

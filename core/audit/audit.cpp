@@ -71,7 +71,6 @@ Finding moved_finding(const ObjectTrack& t, const Level& level, const Triangulat
 
 }  // namespace
 
-
 const char* to_string(FindingKind kind) {
   switch (kind) {
     case FindingKind::kMoved:
@@ -125,9 +124,10 @@ AuditResult audit_map(const SemanticMap& map, size_t level_index, const std::vec
     for (const ObjectTrack& t : tracks) {
       if (explained) break;
       if (!t.pinned || t.class_index != r.class_index) continue;
-      explained = std::find(t.tri.inliers.begin(), t.tri.inliers.end(), static_cast<int>(i)) != t.tri.inliers.end() ||
-                  (cone_overlaps(r, t.estimate_m, t.half_m, c) &&
-                   in_line_of_sight(grid, r.origin_m, t.estimate_m, c.occlusion_tolerance_m + t.half_m.minCoeff()));
+      explained =
+          std::find(t.tri.inliers.begin(), t.tri.inliers.end(), static_cast<int>(i)) != t.tri.inliers.end() ||
+          (cone_overlaps(r, t.estimate_m, t.half_m, c) &&
+           in_line_of_sight(grid, r.origin_m, t.estimate_m, c.occlusion_tolerance_m + t.half_m.minCoeff()));
     }
     if (!explained) unexplained[static_cast<size_t>(r.class_index)].push_back(static_cast<int>(i));
   }
@@ -138,7 +138,8 @@ AuditResult audit_map(const SemanticMap& map, size_t level_index, const std::vec
   std::vector<std::optional<RayCluster>> relocated(tracks.size());
   std::vector<Finding> unmapped;
   for (size_t cls = 0; cls < unexplained.size(); ++cls) {
-    for (RayCluster& cluster : find_clusters(obs, grid, tracks, static_cast<int>(cls), unexplained[cls], c, rng)) {
+    for (RayCluster& cluster :
+         find_clusters(obs, grid, tracks, static_cast<int>(cls), unexplained[cls], c, rng)) {
       std::optional<size_t> owner;
       for (size_t k = 0; k < tracks.size(); ++k) {
         const ObjectTrack& t = tracks[k];
@@ -168,8 +169,13 @@ AuditResult audit_map(const SemanticMap& map, size_t level_index, const std::vec
   for (size_t k = 0; k < tracks.size(); ++k) {
     const ObjectTrack& t = tracks[k];
     const InView in_view = frames_in_view(obs, grid, t.mapped_m, t.half_m, c);
-    AuditedObject ao{t.object->id, t.object->class_name, t.object->rect.normalized(), distinct_frames(obs, t.rays),
-                     in_view.frames, std::nullopt, 0.0};
+    AuditedObject ao{t.object->id,
+                     t.object->class_name,
+                     t.object->rect.normalized(),
+                     distinct_frames(obs, t.rays),
+                     in_view.frames,
+                     std::nullopt,
+                     0.0};
     if (t.pinned || relocated[k]) {
       const Triangulation& tri = t.pinned ? t.tri : relocated[k]->tri;
       const Evidence e = t.pinned ? evidence_of(obs, t.tri.inliers) : relocated[k]->evidence;
@@ -205,7 +211,8 @@ SemanticMap apply_findings(const SemanticMap& map, const AuditResult& result, do
   for (const Finding& f : result.findings) {
     if (f.confidence < min_confidence) continue;
     if (f.kind == FindingKind::kMoved) {
-      if (Object* o = level.find_object(f.object_id); o != nullptr && f.proposed_rect) o->rect = *f.proposed_rect;
+      if (Object* o = level.find_object(f.object_id); o != nullptr && f.proposed_rect)
+        o->rect = *f.proposed_rect;
     } else if (f.kind == FindingKind::kMissing) {
       remove.insert(f.object_id);
     } else if (f.proposed_rect) {

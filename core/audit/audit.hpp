@@ -36,9 +36,9 @@ struct Finding {
   std::string level_id;
   int object_id = 0;  // the mapped object (moved, missing); 0 for unmapped
   std::string class_name;
-  Point2 location_m = Point2::Zero();  // proposed centre (moved, unmapped), mapped centre (missing)
-  std::optional<Rect> mapped_rect;     // moved, missing
-  std::optional<Rect> proposed_rect;   // moved, unmapped
+  Point2 location_m = Point2::Zero();            // proposed centre (moved, unmapped), mapped centre (missing)
+  std::optional<Rect> mapped_rect;               // moved, missing
+  std::optional<Rect> proposed_rect;             // moved, unmapped
   std::optional<Eigen::Matrix2d> covariance_m2;  // of the proposed centre
   Evidence evidence;
   double confidence = 0.0;  // in [0, 1]; docs/audit.md says how each kind's is computed
@@ -49,8 +49,8 @@ struct AuditedObject {
   int object_id = 0;
   std::string class_name;
   Rect rect;
-  int frames = 0;           // frames with a detection associated with it
-  int expected_frames = 0;  // frames in which its rectangle was in view
+  int frames = 0;                    // frames with a detection associated with it
+  int expected_frames = 0;           // frames in which its rectangle was in view
   std::optional<Point2> estimate_m;  // when the detections pin its place down
   double sd_m = 0.0;                 // the estimate's largest standard deviation
 };
@@ -81,6 +81,7 @@ struct AuditResult {
 // The map with the findings of at least `min_confidence` applied to level result.level:
 // moved objects get the proposed rectangle and keep their ids, missing objects are removed,
 // unmapped ones are added with new ids (SemanticMap::next_object_id). Elements sorted by id.
-[[nodiscard]] SemanticMap apply_findings(const SemanticMap& map, const AuditResult& result, double min_confidence);
+[[nodiscard]] SemanticMap apply_findings(const SemanticMap& map, const AuditResult& result,
+                                         double min_confidence);
 
 }  // namespace floorcue

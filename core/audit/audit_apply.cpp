@@ -10,7 +10,9 @@ namespace {
 struct LintCounts {
   int errors = 0;
   int warnings = 0;
-  [[nodiscard]] bool no_worse_than(const LintCounts& o) const { return errors <= o.errors && warnings <= o.warnings; }
+  [[nodiscard]] bool no_worse_than(const LintCounts& o) const {
+    return errors <= o.errors && warnings <= o.warnings;
+  }
 };
 
 LintCounts audit_lint_counts(const SemanticMap& map, const LintConfig& config) {
@@ -27,8 +29,8 @@ AuditResult with_findings(const AuditResult& result, const std::vector<size_t>& 
 
 }  // namespace
 
-AppliedFindings apply_findings_lint_safe(const SemanticMap& map, const AuditResult& result, double min_confidence,
-                                         const LintConfig& lint) {
+AppliedFindings apply_findings_lint_safe(const SemanticMap& map, const AuditResult& result,
+                                         double min_confidence, const LintConfig& lint) {
   const LintCounts before = audit_lint_counts(map, lint);
   std::vector<size_t> confident;
   for (size_t i = 0; i < result.findings.size(); ++i) {

@@ -11,7 +11,8 @@
 
 namespace floorcue {
 
-AuditLog read_audit_log(const std::filesystem::path& log, const std::optional<std::filesystem::path>& poses_tum) {
+AuditLog read_audit_log(const std::filesystem::path& log,
+                        const std::optional<std::filesystem::path>& poses_tum) {
   LogReader reader(log);
   AuditLog out;
   out.file = log.string();
@@ -27,9 +28,10 @@ AuditLog read_audit_log(const std::filesystem::path& log, const std::optional<st
                *record);
   }
   if (out.detections.empty() || out.detection_count == 0) {
-    throw Error("the log has no object detections: the audit re-estimates objects from them "
-                "(record type \"detections\", ../shared/spec/log-format-v1.md)",
-                {out.file});
+    throw Error(
+        "the log has no object detections: the audit re-estimates objects from them "
+        "(record type \"detections\", ../shared/spec/log-format-v1.md)",
+        {out.file});
   }
   if (out.scans == 0) throw Error("the log has no LiDAR scans (record type \"scan\")", {out.file});
   if (poses_tum) {
@@ -40,10 +42,11 @@ AuditLog read_audit_log(const std::filesystem::path& log, const std::optional<st
     out.poses = std::move(truth);
     out.pose_source = "ground_truth";
   } else {
-    throw Error("the log has no ground truth and no trajectory was given; localizing a log first is not "
-                "implemented yet: run `floorcue localize MAP " +
-                    out.file + " -o EST.tum` and audit with `--poses " + out.file + "=EST.tum`",
-                {out.file});
+    throw Error(
+        "the log has no ground truth and no trajectory was given; localizing a log first is not "
+        "implemented yet: run `floorcue localize MAP " +
+            out.file + " -o EST.tum` and audit with `--poses " + out.file + "=EST.tum`",
+        {out.file});
   }
   return out;
 }

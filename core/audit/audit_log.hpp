@@ -35,7 +35,7 @@ struct AuditLog {
 // part before an '=' must be one of `logs` exactly (a path may itself hold '=': the split that
 // names a given log is taken). floorcue::Error for a value that names no given log, an empty
 // trajectory path, or a log given two trajectories. Returns log -> trajectory.
-[[nodiscard]] std::map<std::string, std::string> parse_pose_assignments(const std::vector<std::string>& values,
-                                                                        const std::vector<std::string>& logs);
+[[nodiscard]] std::map<std::string, std::string> parse_pose_assignments(
+    const std::vector<std::string>& values, const std::vector<std::string>& logs);
 
 }  // namespace floorcue

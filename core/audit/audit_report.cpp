@@ -15,7 +15,8 @@ using Json = nlohmann::ordered_json;
 double audit_round(double v, double per_unit = 1000.0) { return std::round(v * per_unit) / per_unit; }
 
 Json rect_json(const Rect& r) {
-  return Json::array({audit_round(r.x_min_m), audit_round(r.y_min_m), audit_round(r.x_max_m), audit_round(r.y_max_m)});
+  return Json::array(
+      {audit_round(r.x_min_m), audit_round(r.y_min_m), audit_round(r.x_max_m), audit_round(r.y_max_m)});
 }
 
 Json audit_finding_json(const Finding& f, size_t index) {
@@ -55,7 +56,8 @@ LegendEntry audit_entry(const std::string& label, const Rgb& c) {
 
 // A rectangle's outline in dashes of about 0.15 m.
 void dashed_rect(Canvas& canvas, const Rect& r, const Rgba& color, int thickness) {
-  const Point2 corners[4] = {{r.x_min_m, r.y_min_m}, {r.x_max_m, r.y_min_m}, {r.x_max_m, r.y_max_m}, {r.x_min_m, r.y_max_m}};
+  const Point2 corners[4] = {
+      {r.x_min_m, r.y_min_m}, {r.x_max_m, r.y_min_m}, {r.x_max_m, r.y_max_m}, {r.x_min_m, r.y_max_m}};
   constexpr double kDash = 0.15;
   for (int k = 0; k < 4; ++k) {
     const Point2 a = corners[k];
@@ -105,14 +107,14 @@ Json audit_report_json(const AuditResult& result, const std::string& map_file, c
   j["summary"] = counts;
   j["objects"] = Json::array();
   for (const AuditedObject& o : result.objects) {
-    j["objects"].push_back(
-        {{"id", o.object_id},
-         {"class", o.class_name},
-         {"frames", o.frames},
-         {"expected_frames", o.expected_frames},
-         {"estimate_m", o.estimate_m ? Json::array({audit_round(o.estimate_m->x()), audit_round(o.estimate_m->y())})
-                                     : Json(nullptr)},
-         {"sd_m", o.estimate_m ? Json(audit_round(o.sd_m)) : Json(nullptr)}});
+    j["objects"].push_back({{"id", o.object_id},
+                            {"class", o.class_name},
+                            {"frames", o.frames},
+                            {"expected_frames", o.expected_frames},
+                            {"estimate_m", o.estimate_m ? Json::array({audit_round(o.estimate_m->x()),
+                                                                       audit_round(o.estimate_m->y())})
+                                                        : Json(nullptr)},
+                            {"sd_m", o.estimate_m ? Json(audit_round(o.sd_m)) : Json(nullptr)}});
   }
   return j;
 }
@@ -123,8 +125,9 @@ cv::Mat audit_picture(const SemanticMap& map, const AuditResult& result) {
   const std::string title = default_title(map, level) + ": audit";
   Legend legend = map_legend(map, level, o);
   legend.sections.insert(legend.sections.begin(),
-                         LegendSection{"Audit", {audit_entry("as mapped (moved, missing)", kAuditOld),
-                                                 audit_entry("proposed (moved, unmapped)", kAuditNew)}});
+                         LegendSection{"Audit",
+                                       {audit_entry("as mapped (moved, missing)", kAuditOld),
+                                        audit_entry("proposed (moved, unmapped)", kAuditNew)}});
   Canvas canvas = make_map_canvas(level, o, legend, title);
   draw_map_content(canvas, map, level, o);
   TextStyle label;
@@ -162,13 +165,13 @@ std::string audit_report_markdown(const AuditResult& result, const std::string& 
   md << "# Audit of " << map_file << ", level " << result.level_id << "\n\n";
   md << "Logs:\n\n";
   for (const AuditedLog& l : result.logs) {
-    md << "- `" << l.file << "`: " << l.frames << " frames, " << l.rays << " detections used of " << l.detections
-       << ", poses from " << (l.pose_source == "ground_truth" ? "its ground truth" : "`" + l.pose_source + "`")
-       << "\n";
+    md << "- `" << l.file << "`: " << l.frames << " frames, " << l.rays << " detections used of "
+       << l.detections << ", poses from "
+       << (l.pose_source == "ground_truth" ? "its ground truth" : "`" + l.pose_source + "`") << "\n";
   }
-  md << "\n**" << result.findings.size() << " findings**: " << counts[0] << " moved, " << counts[1] << " missing, "
-     << counts[2] << " unmapped objects. `--write-map` applies those of confidence >= " << apply_confidence
-     << ".\n\n";
+  md << "\n**" << result.findings.size() << " findings**: " << counts[0] << " moved, " << counts[1]
+     << " missing, " << counts[2]
+     << " unmapped objects. `--write-map` applies those of confidence >= " << apply_confidence << ".\n\n";
   md << "![The map with the mapped (red) and proposed (green) rectangles](" << picture_file << ")\n\n";
   if (result.findings.empty()) return md.str();
   md << "| # | kind | object | class | where (m) | shift (m) | sd (m) | frames | views | confidence |\n";
@@ -187,13 +190,14 @@ std::string audit_report_markdown(const AuditResult& result, const std::string& 
     }
     char conf[16];
     std::snprintf(conf, sizeof conf, "%.2f", f.confidence);
-    const std::string frames = f.kind == FindingKind::kMissing
-                                   ? std::to_string(f.evidence.frames) + " of " + std::to_string(f.evidence.expected_frames)
-                                   : std::to_string(f.evidence.frames);
+    const std::string frames =
+        f.kind == FindingKind::kMissing
+            ? std::to_string(f.evidence.frames) + " of " + std::to_string(f.evidence.expected_frames)
+            : std::to_string(f.evidence.frames);
     md << "| F" << (i + 1) << " | " << to_string(f.kind) << " | "
-       << (f.object_id == 0 ? std::string("new") : "#" + std::to_string(f.object_id)) << " | " << f.class_name << " | "
-       << where << " | " << shift << " | " << sd << " | " << frames << " | " << f.evidence.views << " | " << conf
-       << " |\n";
+       << (f.object_id == 0 ? std::string("new") : "#" + std::to_string(f.object_id)) << " | " << f.class_name
+       << " | " << where << " | " << shift << " | " << sd << " | " << frames << " | " << f.evidence.views
+       << " | " << conf << " |\n";
   }
   md << "\nMissing: frames are those with a detection of the object's class near it, of the frames in which "
         "it was in a camera's view and line of sight. sd: sqrt of the trace of the covariance.\n";

@@ -12,8 +12,8 @@ namespace {
 
 // Per ray of the track, the sample points of its rectangle (at the current estimate) that its
 // camera sees past the walls: a camera sees only that part of an object standing by a wall.
-std::vector<unsigned> visible_sample_points(const Observations& obs, const OccupancyGrid& grid, const ObjectTrack& t,
-                                            const AuditConfig& c) {
+std::vector<unsigned> visible_sample_points(const Observations& obs, const OccupancyGrid& grid,
+                                            const ObjectTrack& t, const AuditConfig& c) {
   std::vector<unsigned> out;
   out.reserve(t.rays.size());
   for (int i : t.rays) {
@@ -31,7 +31,8 @@ std::vector<unsigned> visible_sample_points(const Observations& obs, const Occup
 }  // namespace
 
 bool enough_evidence(const Evidence& e, const AuditConfig& c) {
-  return e.frames >= c.min_frames && e.views >= c.min_views && e.bearing_spread_rad >= c.min_bearing_spread_rad;
+  return e.frames >= c.min_frames && e.views >= c.min_views &&
+         e.bearing_spread_rad >= c.min_bearing_spread_rad;
 }
 
 // Each ray goes to the object of its class whose current place lies nearest to its line,
@@ -48,9 +49,9 @@ void associate_rays(const Observations& obs, const OccupancyGrid& grid, const Au
       if (t.class_index != r.class_index) continue;
       const double along = along_ray_m(r, t.estimate_m);
       if (along < c.min_range_m || along > c.max_range_m) continue;
-      const double perp = std::max(
-          0.0, std::abs(std::sin(bearing_residual_rad(r, t.estimate_m))) * (t.estimate_m - r.origin_m).norm() -
-                   t.half_m.norm());
+      const double perp = std::max(0.0, std::abs(std::sin(bearing_residual_rad(r, t.estimate_m))) *
+                                                (t.estimate_m - r.origin_m).norm() -
+                                            t.half_m.norm());
       const double gate = t.pinned ? c.refine_gate_m : c.association_gate_m;
       if (perp > gate || perp >= best_d) continue;
       // Once pinned, a large object takes only the rays whose cone overlaps it: its gate would
@@ -76,7 +77,8 @@ void estimate_tracks(const Observations& obs, const OccupancyGrid& grid, const A
                         visible_sample_points(obs, grid, t, c));
     // Farther than the gate from its mapped place the object would have been associated
     // with none of these rays: it is another object of the class, seen along the same line.
-    t.pinned = enough_evidence(evidence_of(obs, t.tri.inliers), c) && t.tri.max_sd_m() <= c.max_position_sd_m &&
+    t.pinned = enough_evidence(evidence_of(obs, t.tri.inliers), c) &&
+               t.tri.max_sd_m() <= c.max_position_sd_m &&
                (t.tri.position_m - t.mapped_m).norm() <= c.association_gate_m;
     t.estimate_m = t.pinned && !t.fixed ? t.tri.position_m : t.mapped_m;
   }
@@ -89,8 +91,7 @@ void unpin_duplicates(std::vector<ObjectTrack>& tracks, const AuditConfig& c) {
     for (ObjectTrack& b : tracks) {
       if (&a == &b || !a.pinned || !b.pinned || a.class_index != b.class_index) continue;
       if ((a.estimate_m - b.estimate_m).norm() > c.refine_gate_m) continue;
-      ObjectTrack& farther =
-          (a.mapped_m - a.estimate_m).norm() > (b.mapped_m - b.estimate_m).norm() ? a : b;
+      ObjectTrack& farther = (a.mapped_m - a.estimate_m).norm() > (b.mapped_m - b.estimate_m).norm() ? a : b;
       farther.pinned = false;
       farther.estimate_m = farther.mapped_m;
     }
@@ -144,7 +145,8 @@ std::vector<int> rays_through(const Observations& obs, const std::vector<int>& p
     const BearingRay& r = obs.rays[static_cast<size_t>(i)];
     const double along = along_ray_m(r, p);
     if (along < c.min_range_m || along > c.max_range_m) continue;
-    if (std::abs(bearing_residual_rad(r, p)) <= c.triangulation.inlier_sigmas * ray_sigma_rad(r, c.triangulation))
+    if (std::abs(bearing_residual_rad(r, p)) <=
+        c.triangulation.inlier_sigmas * ray_sigma_rad(r, c.triangulation))
       out.push_back(i);
   }
   return out;
@@ -152,7 +154,8 @@ std::vector<int> rays_through(const Observations& obs, const std::vector<int>& p
 
 // Whether the ray's cone overlaps the angular extent of the rectangle (half sides `half_m`)
 // at `centre`, within range: the ray may be a detection of that object.
-bool cone_overlaps(const BearingRay& r, const Point2& centre, const Eigen::Vector2d& half_m, const AuditConfig& c) {
+bool cone_overlaps(const BearingRay& r, const Point2& centre, const Eigen::Vector2d& half_m,
+                   const AuditConfig& c) {
   const double along = along_ray_m(r, centre);
   if (along < c.min_range_m - half_m.norm() || along > c.max_range_m) return false;
   const AngularExtent e = angular_extent(r, centre, half_m);

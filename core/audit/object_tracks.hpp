@@ -54,8 +54,8 @@ struct InView {
 [[nodiscard]] int distinct_frames(const Observations& obs, const std::vector<int>& rays);
 
 // Rays of `pool` that point at `p` (within the inlier residual), in range.
-[[nodiscard]] std::vector<int> rays_through(const Observations& obs, const std::vector<int>& pool, const Point2& p,
-                                            const AuditConfig& c);
+[[nodiscard]] std::vector<int> rays_through(const Observations& obs, const std::vector<int>& pool,
+                                            const Point2& p, const AuditConfig& c);
 // Whether the ray's cone overlaps the angular extent of the rectangle (half sides `half_m`)
 // at `centre`, within range: the ray may be a detection of that object.
 [[nodiscard]] bool cone_overlaps(const BearingRay& r, const Point2& centre, const Eigen::Vector2d& half_m,

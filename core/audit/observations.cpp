@@ -18,7 +18,8 @@ namespace floorcue {
 namespace {
 
 // The pose at `t_s`, interpolated, when a pose lies within `max_gap_s` of it.
-std::optional<Pose2> audit_pose_at(const std::vector<GroundTruthRecord>& poses, double t_s, double max_gap_s) {
+std::optional<Pose2> audit_pose_at(const std::vector<GroundTruthRecord>& poses, double t_s,
+                                   double max_gap_s) {
   const auto after = std::lower_bound(poses.begin(), poses.end(), t_s,
                                       [](const GroundTruthRecord& r, double t) { return r.t_s < t; });
   double gap = std::numeric_limits<double>::infinity();
@@ -44,8 +45,9 @@ bool in_line_of_sight(const OccupancyGrid& grid, const Point2& from, const Point
   return std::isnan(hit) || hit >= dist - tolerance_m;
 }
 
-Observations collect_observations(const SemanticMap& map, const Level& level, const std::vector<AuditLog>& logs,
-                                  const AuditConfig& config, std::vector<AuditedLog>& summaries) {
+Observations collect_observations(const SemanticMap& map, const Level& level,
+                                  const std::vector<AuditLog>& logs, const AuditConfig& config,
+                                  std::vector<AuditedLog>& summaries) {
   const OccupancyGrid& grid = level.floor_plan.grid;
   Observations obs;
   for (size_t li = 0; li < logs.size(); ++li) {
@@ -58,7 +60,8 @@ Observations collect_observations(const SemanticMap& map, const Level& level, co
       const std::optional<Pose2> robot = audit_pose_at(log.poses, rec.t_s, config.max_pose_gap_s);
       if (!robot) continue;
       const auto li_int = static_cast<int>(li);
-      const bool new_frame = obs.frames.empty() || obs.frames.back().log != li_int || obs.frames.back().t_s != rec.t_s;
+      const bool new_frame =
+          obs.frames.empty() || obs.frames.back().log != li_int || obs.frames.back().t_s != rec.t_s;
       if (new_frame) {
         obs.frames.push_back({li_int, rec.t_s, {}});
         ++summary.frames;
@@ -114,7 +117,8 @@ Evidence evidence_of(const Observations& obs, const std::vector<int>& rays) {
     const BearingRay& r = obs.rays[static_cast<size_t>(i)];
     frames.insert(r.frame);
     logs.insert(obs.frames[static_cast<size_t>(r.frame)].log);
-    views.emplace(std::lround(std::floor(r.origin_m.x() / 0.5)), std::lround(std::floor(r.origin_m.y() / 0.5)));
+    views.emplace(std::lround(std::floor(r.origin_m.x() / 0.5)),
+                  std::lround(std::floor(r.origin_m.y() / 0.5)));
     mean += r.direction();
   }
   e.frames = static_cast<int>(frames.size());

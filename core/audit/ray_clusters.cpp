@@ -35,7 +35,8 @@ std::vector<RayCluster> find_clusters(const Observations& obs, const OccupancyGr
     const Triangulation tri = triangulate(obs.rays, best, best_p, Eigen::Vector2d::Zero(), c.triangulation);
     std::vector<int> support;
     for (int i : rays_through(obs, pool, tri.position_m, c)) {
-      if (in_line_of_sight(grid, obs.rays[static_cast<size_t>(i)].origin_m, tri.position_m, c.occlusion_tolerance_m))
+      if (in_line_of_sight(grid, obs.rays[static_cast<size_t>(i)].origin_m, tri.position_m,
+                           c.occlusion_tolerance_m))
         support.push_back(i);
     }
     const Evidence e = evidence_of(obs, support);
@@ -45,7 +46,8 @@ std::vector<RayCluster> find_clusters(const Observations& obs, const OccupancyGr
     for (const ObjectTrack& t : tracks) {
       const double d = (t.estimate_m - tri.position_m).norm();
       if (t.class_index == cls && t.pinned && d < c.refine_gate_m) ok = false;  // a mapped object's rays
-      if (t.class_index != cls && d < c.refine_gate_m && distinct_frames(obs, t.rays) >= 3 * e.frames) ok = false;
+      if (t.class_index != cls && d < c.refine_gate_m && distinct_frames(obs, t.rays) >= 3 * e.frames)
+        ok = false;
     }
     // The rays used are spent either way, so that the loop ends.
     std::vector<int> rest;

@@ -30,7 +30,8 @@ AngularExtent angular_extent(const BearingRay& ray, const Point2& centre, const 
 
 AngularExtent angular_extent(const BearingRay& ray, const Point2& centre, const Eigen::Vector2d& half_m,
                              unsigned visible) {
-  if (std::abs(centre.x() - ray.origin_m.x()) < half_m.x() && std::abs(centre.y() - ray.origin_m.y()) < half_m.y())
+  if (std::abs(centre.x() - ray.origin_m.x()) < half_m.x() &&
+      std::abs(centre.y() - ray.origin_m.y()) < half_m.y())
     return {1.0, -1.0};
   // Relative to the direction of the centre, so that no corner's angle wraps around.
   const Point2 dc = centre - ray.origin_m;
@@ -58,9 +59,9 @@ double ray_sigma_rad(const BearingRay& ray, const TriangulationConfig& config) {
   return std::sqrt(config.bearing_sigma_rad * config.bearing_sigma_rad + w * w);
 }
 
-Triangulation triangulate(const std::vector<BearingRay>& rays, const std::vector<int>& use, const Point2& start,
-                          const Eigen::Vector2d& half_m, const TriangulationConfig& config,
-                          const std::vector<unsigned>& visible) {
+Triangulation triangulate(const std::vector<BearingRay>& rays, const std::vector<int>& use,
+                          const Point2& start, const Eigen::Vector2d& half_m,
+                          const TriangulationConfig& config, const std::vector<unsigned>& visible) {
   const double c = config.cauchy_scale;
   const double prior_info = 1.0 / (config.prior_sigma_m * config.prior_sigma_m);
   constexpr double kStep = 1e-4;  // m, for the residuals' derivatives (central differences)
@@ -82,10 +83,11 @@ Triangulation triangulate(const std::vector<BearingRay>& rays, const std::vector
       const double sigma = ray_sigma_rad(r, config);
       bool ok = true;
       const double res = residual(r, p, sigma, ok);
-      const Eigen::Vector2d j((residual(r, p + Point2(kStep, 0.0), sigma, ok) -
-                               residual(r, p - Point2(kStep, 0.0), sigma, ok)) / (2 * kStep),
-                              (residual(r, p + Point2(0.0, kStep), sigma, ok) -
-                               residual(r, p - Point2(0.0, kStep), sigma, ok)) / (2 * kStep));
+      const Eigen::Vector2d j(
+          (residual(r, p + Point2(kStep, 0.0), sigma, ok) - residual(r, p - Point2(kStep, 0.0), sigma, ok)) /
+              (2 * kStep),
+          (residual(r, p + Point2(0.0, kStep), sigma, ok) - residual(r, p - Point2(0.0, kStep), sigma, ok)) /
+              (2 * kStep));
       if (!ok) continue;
       const double w = 1.0 / (1.0 + (res / c) * (res / c));  // Cauchy IRLS weight
       h += w * j * j.transpose();

@@ -37,13 +37,14 @@ struct AngularExtent {
   [[nodiscard]] double bisector_rad() const { return (lo_rad + hi_rad) / 2; }
   [[nodiscard]] bool empty() const { return lo_rad > hi_rad; }
 };
-[[nodiscard]] AngularExtent angular_extent(const BearingRay& ray, const Point2& centre, const Eigen::Vector2d& half_m);
+[[nodiscard]] AngularExtent angular_extent(const BearingRay& ray, const Point2& centre,
+                                           const Eigen::Vector2d& half_m);
 // The same over the points of a 3 x 3 grid on the rectangle (corners, side midpoints, centre;
 // bit 3 i + j is x offset i - 1, y offset j - 1 in half sides) that `visible` has set: what a
 // camera sees of an object partly hidden by a wall. visible = 0 or kAllSamplePoints: the corners.
 inline constexpr unsigned kAllSamplePoints = 0x1FF;
-[[nodiscard]] AngularExtent angular_extent(const BearingRay& ray, const Point2& centre, const Eigen::Vector2d& half_m,
-                                           unsigned visible);
+[[nodiscard]] AngularExtent angular_extent(const BearingRay& ray, const Point2& centre,
+                                           const Eigen::Vector2d& half_m, unsigned visible);
 
 // The angular noise of one ray's cone centre: config's sigma, and a share of the cone's width
 // (a partly hidden object's cone centre misses the object's bisector by up to half of it).
@@ -67,10 +68,12 @@ struct Triangulation {
 // each ray's camera sees (angular_extent).
 [[nodiscard]] Triangulation triangulate(const std::vector<BearingRay>& rays, const std::vector<int>& use,
                                         const Point2& start, const Eigen::Vector2d& half_m,
-                                        const TriangulationConfig& config, const std::vector<unsigned>& visible = {});
+                                        const TriangulationConfig& config,
+                                        const std::vector<unsigned>& visible = {});
 
 // Where the lines of two rays cross, when they do in front of both and are not within
 // `min_angle_rad` of parallel.
-[[nodiscard]] bool intersect_rays(const BearingRay& a, const BearingRay& b, double min_angle_rad, Point2& out);
+[[nodiscard]] bool intersect_rays(const BearingRay& a, const BearingRay& b, double min_angle_rad,
+                                  Point2& out);
 
 }  // namespace floorcue

@@ -38,7 +38,8 @@ int run(int repeat) {
   SemanticMap map;
   if (real) {
     map = import_maphisto(jmap).map;
-    sc.world = sim::load_world_config(fs::path(FLOORCUE_SOURCE_DIR) / "docs/experiments/paper-jmap/world.json");
+    sc.world =
+        sim::load_world_config(fs::path(FLOORCUE_SOURCE_DIR) / "docs/experiments/paper-jmap/world.json");
     sc.start = Point2(1.4, -7.0);
     sc.seed = 101;
     sc.random_goals = 12;
@@ -61,8 +62,9 @@ int run(int repeat) {
   std::sort(read_s.begin(), read_s.end());
   std::sort(audit_s.begin(), audit_s.end());
   const auto mid = static_cast<size_t>(repeat / 2);
-  std::printf("map:     %s (%zu objects), 150 s sequence, %d frames\n", real ? "JMap (paper-jmap S01)" : "demo office",
-              map.levels[0].objects.size(), result.logs.empty() ? 0 : result.logs[0].frames);
+  std::printf("map:     %s (%zu objects), 150 s sequence, %d frames\n",
+              real ? "JMap (paper-jmap S01)" : "demo office", map.levels[0].objects.size(),
+              result.logs.empty() ? 0 : result.logs[0].frames);
   std::printf("read:    %.3f s (median of %d)\n", read_s[mid], repeat);
   std::printf("audit:   %.3f s (median of %d), %zu findings\n", audit_s[mid], repeat, result.findings.size());
   std::printf("total:   %.3f s; target <= 10 s on 2 cores\n", read_s[mid] + audit_s[mid]);

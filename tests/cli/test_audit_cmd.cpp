@@ -34,19 +34,22 @@ std::string audit_lines(std::initializer_list<const char*> lines) {
 
 TEST(AuditCmd, ReportsAndWritesAnAuditedMapThatLintsNoWorse) {
   TempDir tmp;
-  const auto sim = run_floorcue("simulate " + shell_quote(audit_demo_map()) + " --seed 3 --duration 90 -q -o " +
-                                shell_quote(tmp / "run.jsonl.gz"));
+  const auto sim = run_floorcue("simulate " + shell_quote(audit_demo_map()) +
+                                " --seed 3 --duration 90 -q -o " + shell_quote(tmp / "run.jsonl.gz"));
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
-  const auto r = run_floorcue("audit " + shell_quote(audit_demo_map()) + " " + shell_quote(tmp / "run.jsonl.gz") + " -o " +
-                              shell_quote(tmp / "audit") + " --write-map " + shell_quote(tmp / "audited.floorcue.json"));
+  const auto r = run_floorcue("audit " + shell_quote(audit_demo_map()) + " " +
+                              shell_quote(tmp / "run.jsonl.gz") + " -o " + shell_quote(tmp / "audit") +
+                              " --write-map " + shell_quote(tmp / "audited.floorcue.json"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("findings:"), std::string::npos) << r.out;
-  const nlohmann::ordered_json report = nlohmann::ordered_json::parse(test::read_text(tmp / "audit/report.json"));
+  const nlohmann::ordered_json report =
+      nlohmann::ordered_json::parse(test::read_text(tmp / "audit/report.json"));
   EXPECT_TRUE(schema_violations(report, "audit-report.schema.json").empty());
   // --check: exit 1 when a finding reaches the confidence (0 reaches every one).
   ASSERT_FALSE(report["findings"].empty());
-  const std::string again = "audit " + shell_quote(audit_demo_map()) + " " + shell_quote(tmp / "run.jsonl.gz") +
-                            " -q --check -o " + shell_quote(tmp / "again");
+  const std::string again = "audit " + shell_quote(audit_demo_map()) + " " +
+                            shell_quote(tmp / "run.jsonl.gz") + " -q --check -o " +
+                            shell_quote(tmp / "again");
   EXPECT_EQ(run_floorcue(again + " --min-confidence 0").exit_code, 1);
   EXPECT_TRUE(fs::file_size(tmp / "audit/audit.png") > 1000);
   EXPECT_NE(test::read_text(tmp / "audit/report.md").find("audit.png"), std::string::npos);
@@ -80,7 +83,8 @@ TEST(AuditCmd, BadInputIsAClearErrorNamingTheFile) {
     TempDir tmp;
     const fs::path log = tmp / (std::string(c.name) + ".jsonl");
     test::write_text(log, c.log);
-    std::string args = "audit " + shell_quote(audit_demo_map()) + " " + shell_quote(log) + " -o " + shell_quote(tmp / "out");
+    std::string args =
+        "audit " + shell_quote(audit_demo_map()) + " " + shell_quote(log) + " -o " + shell_quote(tmp / "out");
     if (!c.tum.empty()) {
       test::write_text(tmp / "est.tum", c.tum);
       args += " --poses " + shell_quote(log.string() + "=" + (tmp / "est.tum").string());
@@ -96,8 +100,8 @@ TEST(AuditCmd, BadInputIsAClearErrorNamingTheFile) {
 TEST(AuditCmd, PosesForALogNotGivenAreRefused) {
   TempDir tmp;
   test::write_text(tmp / "a.jsonl", audit_lines({kAuditHeader, kAuditScan, kAuditDetections, kAuditTruth}));
-  const auto r = run_floorcue("audit " + shell_quote(audit_demo_map()) + " " + shell_quote(tmp / "a.jsonl") + " -o " +
-                              shell_quote(tmp / "out") + " --poses other.jsonl=est.tum");
+  const auto r = run_floorcue("audit " + shell_quote(audit_demo_map()) + " " + shell_quote(tmp / "a.jsonl") +
+                              " -o " + shell_quote(tmp / "out") + " --poses other.jsonl=est.tum");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--poses"), std::string::npos) << r.err;
 }

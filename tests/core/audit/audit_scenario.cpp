@@ -82,13 +82,14 @@ AuditScenario make_audit_scenario(const ScenarioOptions& options) {
     std::optional<LogWriter> writer;
     const auto record = [&](const LogRecord& r) {
       if (writer) writer->write(r);
-      std::visit(Overloaded{[&](const DetectionsRecord& d) {
-                              log.detection_count += d.objects.size();
-                              log.detections.push_back(d);
-                            },
-                            [&](const ScanRecord&) { ++log.scans; },
-                            [&](const GroundTruthRecord& g) { log.poses.push_back(g); }, [](const OdomRecord&) {}},
-                 r);
+      std::visit(
+          Overloaded{[&](const DetectionsRecord& d) {
+                       log.detection_count += d.objects.size();
+                       log.detections.push_back(d);
+                     },
+                     [&](const ScanRecord&) { ++log.scans; },
+                     [&](const GroundTruthRecord& g) { log.poses.push_back(g); }, [](const OdomRecord&) {}},
+          r);
     };
     (void)sim::simulate(
         s.truth, sc,
@@ -113,7 +114,8 @@ AuditScores score_audit(const AuditScenario& s, const AuditResult& result, const
     const double initial = (o.rect.center() - t->rect.normalized().center()).norm();
     if (initial < 0.5 || initial > 1.25) continue;
     const Object* a = object_with_id(audited, o.object_id);
-    after.push_back(a == nullptr ? 10.0 : (a->rect.normalized().center() - t->rect.normalized().center()).norm());
+    after.push_back(a == nullptr ? 10.0
+                                 : (a->rect.normalized().center() - t->rect.normalized().center()).norm());
     before.push_back(initial);
   }
   sc.centred_objects = static_cast<int>(after.size());
@@ -126,7 +128,8 @@ AuditScores score_audit(const AuditScenario& s, const AuditResult& result, const
   }
   const AuditConfig config;
   for (const AuditedObject& o : result.objects) {
-    if (object_with_id(s.truth, o.object_id) != nullptr || o.expected_frames < config.min_expected_frames) continue;
+    if (object_with_id(s.truth, o.object_id) != nullptr || o.expected_frames < config.min_expected_frames)
+      continue;
     ++sc.removed_seen;
     if (missing_found.count(o.object_id) > 0) ++sc.removed_found;
   }
@@ -158,7 +161,8 @@ AuditScores score_audit(const AuditScenario& s, const AuditResult& result, const
       ok = object_with_id(s.truth, f.object_id) == nullptr;
     } else {
       for (const Object& t : s.truth.levels[0].objects) {
-        if (t.class_name != f.class_name || distance_to_rect(t.rect.normalized(), f.location_m) > kOnObjectM) continue;
+        if (t.class_name != f.class_name || distance_to_rect(t.rect.normalized(), f.location_m) > kOnObjectM)
+          continue;
         const Object* mapped = object_with_id(s.map, t.id);
         // A world object the map lacks here: added, or a mapped one farther than any gate.
         if (mapped == nullptr || (mapped->rect.normalized().center() - f.location_m).norm() > 1.6) ok = true;
@@ -167,9 +171,9 @@ AuditScores score_audit(const AuditScenario& s, const AuditResult& result, const
     if (!ok) {
       ++sc.false_findings;
       char note[160];
-      std::snprintf(note, sizeof note, "%s %s #%d at (%.2f, %.2f), %d frames, confidence %.2f", to_string(f.kind),
-                    f.class_name.c_str(), f.object_id, f.location_m.x(), f.location_m.y(), f.evidence.frames,
-                    f.confidence);
+      std::snprintf(note, sizeof note, "%s %s #%d at (%.2f, %.2f), %d frames, confidence %.2f",
+                    to_string(f.kind), f.class_name.c_str(), f.object_id, f.location_m.x(), f.location_m.y(),
+                    f.evidence.frames, f.confidence);
       sc.false_notes.emplace_back(note);
     }
   }

@@ -49,6 +49,7 @@ struct AuditScores {
   std::vector<std::string> false_notes;  // what each false finding was
 };
 
-[[nodiscard]] AuditScores score_audit(const AuditScenario& s, const AuditResult& result, const SemanticMap& audited);
+[[nodiscard]] AuditScores score_audit(const AuditScenario& s, const AuditResult& result,
+                                      const SemanticMap& audited);
 
 }  // namespace floorcue::test

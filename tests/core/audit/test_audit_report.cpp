@@ -80,7 +80,8 @@ TEST(ApplyFindings, MovesRemovesAndAddsObjectsByIdAboveTheConfidence) {
   const SemanticMap out = apply_findings(map, three_findings(map), 0.9);
   const Level& level = out.levels[0];
   ASSERT_NE(level.find_object(13), nullptr);
-  EXPECT_NEAR(level.find_object(13)->rect.center().x(), map.levels[0].find_object(13)->rect.center().x() + 0.6, 1e-9);
+  EXPECT_NEAR(level.find_object(13)->rect.center().x(),
+              map.levels[0].find_object(13)->rect.center().x() + 0.6, 1e-9);
   EXPECT_EQ(level.find_object(12), nullptr);
   ASSERT_NE(level.find_object(next), nullptr);
   EXPECT_EQ(level.find_object(next)->class_name, "sink");

@@ -16,14 +16,15 @@ namespace floorcue::test {
 namespace {
 
 void print_scores(const std::string& what, const AuditScores& s) {
-  std::cout << what << ": centres " << s.median_error_before_m << " m -> " << s.median_error_m << " m (median of "
-            << s.centred_objects << "), removed found " << s.removed_found << "/" << s.removed_seen
-            << ", added found " << s.added_found << "/" << s.added_seen << ", false findings " << s.false_findings
-            << "/" << s.findings << "\n";
+  std::cout << what << ": centres " << s.median_error_before_m << " m -> " << s.median_error_m
+            << " m (median of " << s.centred_objects << "), removed found " << s.removed_found << "/"
+            << s.removed_seen << ", added found " << s.added_found << "/" << s.added_seen
+            << ", false findings " << s.false_findings << "/" << s.findings << "\n";
   for (const std::string& n : s.false_notes) std::cout << "  false: " << n << "\n";
 }
 
-AuditScores audit_and_score(const AuditScenario& s, const std::vector<AuditLog>& logs, const std::string& what) {
+AuditScores audit_and_score(const AuditScenario& s, const std::vector<AuditLog>& logs,
+                            const std::string& what) {
   const AuditResult r = audit_map(s.map, 0, logs);
   const SemanticMap audited = apply_findings(s.map, r, AuditConfig{}.apply_confidence);
   AuditScores sc = score_audit(s, r, audited);
@@ -72,10 +73,10 @@ TEST(AuditSimulated, LocalizedPosesWorld1) {
     const Pose2 start = truth.poses.front().pose;
     const std::filesystem::path log = tmp / truth.file;
     const std::filesystem::path est = tmp / (truth.file + ".tum");
-    const auto r = run_floorcue("localize " + shell_quote(source_dir() / "maps/demo-office/demo-office.floorcue.json") +
-                                " " + shell_quote(log) + " --method mcl --particles 1000 -q --initial-pose " +
-                                std::to_string(start.x_m) + "," + std::to_string(start.y_m) + "," +
-                                std::to_string(start.yaw_rad) + " -o " + shell_quote(est));
+    const auto r = run_floorcue(
+        "localize " + shell_quote(source_dir() / "maps/demo-office/demo-office.floorcue.json") + " " +
+        shell_quote(log) + " --method mcl --particles 1000 -q --initial-pose " + std::to_string(start.x_m) +
+        "," + std::to_string(start.y_m) + "," + std::to_string(start.yaw_rad) + " -o " + shell_quote(est));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     logs.push_back(read_audit_log(log, est));
   }

@@ -79,7 +79,8 @@ TEST(Triangulate, LargeObjectsAreCentredByTheirAngularExtent) {
   // Noise-free rays; what is left is the weak prior's pull towards the start, 0.7 m away.
   EXPECT_LT((t.position_m - centre).norm(), 0.03);
   // The centre's bearing instead of the bisector would be off by more.
-  const Triangulation as_point = triangulate(rays, use, {5.5, 4.5}, Eigen::Vector2d::Zero(), TriangulationConfig{});
+  const Triangulation as_point =
+      triangulate(rays, use, {5.5, 4.5}, Eigen::Vector2d::Zero(), TriangulationConfig{});
   EXPECT_GT((as_point.position_m - centre).norm(), 0.1);
 }
 
