@@ -4,7 +4,7 @@
 
 #include "core/audit/audit.hpp"
 #include "core/audit/triangulation.hpp"
-#include "core/localization/pose2.hpp"
+#include "core/common/pose2.hpp"
 #include "core/map/occupancy_grid.hpp"
 
 namespace floorcue {

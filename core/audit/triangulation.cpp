@@ -6,7 +6,7 @@
 
 #include <Eigen/Dense>
 
-#include "core/localization/pose2.hpp"
+#include "core/common/pose2.hpp"
 
 namespace floorcue {
 
