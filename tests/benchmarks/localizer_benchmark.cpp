@@ -169,35 +169,35 @@ void bench_replay(const SemanticMap& map, const BearingMasks& vis, const LogHead
   std::printf("synthetic log: %.0f s, 20 Hz odometry, 2 x 1041-beam lidars at 10 Hz, 4 cameras at 5 Hz, %.1f MB gz "
               "(made in %.1f s)\n",
               minutes * 60, static_cast<double>(std::filesystem::file_size(log_path)) / 1e6, ms_since(t0) / 1000);
-  for (int threads : {1, 2}) {
+  // smcl over the log with `particles`, `threads` and, when tracking, the log's first pose.
+  const auto replay = [&](size_t particles, int threads, bool tracking, LocalizerStats& stats) {
     LocalizerConfig c;
     c.method = Method::kSmcl;
-    c.particles = 10000;
+    c.particles = particles;
     c.threads = threads;
+    if (tracking) c.initial_pose = InitialPose{traj.front(), {0.2, 0.2, 0.1}};
     LogReader reader(log_path);
     Localizer loc(map, 0, reader.header(), c, &vis);
     ReplayOptions ro;
     ro.tum_path = dir / "est.tum";
     const ReplaySummary s = replay_log(reader, loc, ro);
+    stats = loc.stats();
+    return s;
+  };
+  for (int threads : {1, 2}) {
+    LocalizerStats stats;
+    const ReplaySummary s = replay(10000, threads, false, stats);
     std::printf("replay, smcl, 10,000 particles, %d thread(s): %.2f s wall for %.0f s of log = %.1fx real time "
                 "(target >= 50x); %zu lidar + %zu semantic updates\n",
-                threads, s.wall_s, s.log_duration_s(), s.real_time_factor(), loc.stats().lidar_updates,
-                loc.stats().semantic_updates);
+                threads, s.wall_s, s.log_duration_s(), s.real_time_factor(), stats.lidar_updates,
+                stats.semantic_updates);
   }
   // Tracking (issue 27: >= 500x real time): smcl started around the log's first pose, as
   // `evaluate --track` starts it, at the localizer's default 10,000 particles and at the 2,000
   // the CARMEN tracking runs use, on 2 threads.
   for (size_t particles : {size_t{10000}, size_t{2000}}) {
-    LocalizerConfig c;
-    c.method = Method::kSmcl;
-    c.particles = particles;
-    c.threads = 2;
-    c.initial_pose = InitialPose{traj.front(), {0.2, 0.2, 0.1}};
-    LogReader reader(log_path);
-    Localizer loc(map, 0, reader.header(), c, &vis);
-    ReplayOptions ro;
-    ro.tum_path = dir / "est.tum";
-    const ReplaySummary s = replay_log(reader, loc, ro);
+    LocalizerStats stats;
+    const ReplaySummary s = replay(particles, 2, true, stats);
     std::printf("replay while tracking, smcl, %zu particles, 2 threads: %.2f s wall for %.0f s of log = %.1fx real "
                 "time (target >= 500x)\n",
                 particles, s.wall_s, s.log_duration_s(), s.real_time_factor());
