@@ -64,9 +64,7 @@ std::vector<size_t> kld_resample(const ParticleSet& particles, const KldConfig& 
   // A low-variance sample of the most particles, in random order: every prefix of it is a
   // sample of the belief too (drawn without replacement from a stratified one, so with less
   // variance than i.i.d. draws).
-  std::vector<double> weights = particles.weight;
-  normalize_weights(weights);
-  std::vector<size_t> out = low_variance_resample(weights, max_count, rng);
+  std::vector<size_t> out = low_variance_resample(particles.weight, max_count, rng);
   for (size_t i = out.size(); i > 1; --i) std::swap(out[i - 1], out[rng.below(i)]);
   const auto bin = [&](size_t i) {
     // 21 bits each: bins of 0.5 m cover +-500 km, and yaw has at most 36 + 1 bins.

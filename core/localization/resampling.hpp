@@ -50,7 +50,7 @@ struct KldConfig {
 // 0 for k <= 1.
 [[nodiscard]] size_t kld_sample_bound(size_t k, double epsilon, double z);
 
-// Indices into `particles`, drawn by weight: a low-variance sample of max_count in random
+// Indices into `particles`, drawn by their (normalised) weights: a low-variance sample of max_count in random
 // order, cut where its count reaches the KLD bound of the bins its first draws occupy (and at
 // least min_particles). Every draw comes from `rng`.
 [[nodiscard]] std::vector<size_t> kld_resample(const ParticleSet& particles, const KldConfig& config,
