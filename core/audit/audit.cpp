@@ -48,16 +48,22 @@ bool is_fixed_class(const AuditConfig& c, const std::string& name) {
   return std::find(c.fixed_classes.begin(), c.fixed_classes.end(), name) != c.fixed_classes.end();
 }
 
+// A finding about the mapped object `o` of `level`.
+Finding finding_about(FindingKind kind, const Level& level, const Object& o) {
+  Finding f;
+  f.kind = kind;
+  f.level_id = level.id;
+  f.object_id = o.id;
+  f.class_name = o.class_name;
+  return f;
+}
+
 Finding moved_finding(const ObjectTrack& t, const Level& level, const Triangulation& tri, const Evidence& e,
                       const AuditConfig& c) {
   const Rect mapped = t.object->rect.normalized();
   const Eigen::Vector2d shift = tri.position_m - t.mapped_m;
   const double d2 = shift.dot(tri.covariance_m2.ldlt().solve(shift));
-  Finding f;
-  f.kind = FindingKind::kMoved;
-  f.level_id = level.id;
-  f.object_id = t.object->id;
-  f.class_name = t.object->class_name;
+  Finding f = finding_about(FindingKind::kMoved, level, *t.object);
   f.location_m = tri.position_m;
   f.mapped_rect = mapped;
   f.proposed_rect = rect_at(mapped, tri.position_m);
@@ -186,11 +192,7 @@ AuditResult audit_map(const SemanticMap& map, size_t level_index, const std::vec
       if (f.confidence > 0.0) result.findings.push_back(f);
     } else if (ao.expected_frames >= c.min_expected_frames && in_view.views >= 2 * c.min_views &&
                ao.frames <= c.max_detected_fraction * ao.expected_frames) {
-      Finding f;
-      f.kind = FindingKind::kMissing;
-      f.level_id = level.id;
-      f.object_id = t.object->id;
-      f.class_name = t.object->class_name;
+      Finding f = finding_about(FindingKind::kMissing, level, *t.object);
       f.location_m = t.mapped_m;
       f.mapped_rect = ao.rect;
       f.evidence = evidence_of(obs, t.rays);
