@@ -77,6 +77,7 @@ LintReport lint_map(const SemanticMap& map, const LintConfig& config, const Lint
     check_room_space(level, config, sink);
     check_object_rooms(map, level, config, sink);
     check_obstacles(map, level, config, sink);
+    check_signs(level, sink);
     check_ambiguity(map, level, config, sink);
   }
   LintReport report{inputs.file.empty() ? map.path.string() : inputs.file, sink.take(), true};

@@ -139,6 +139,28 @@ constexpr std::array kRules = {
              "Fig. 1). Break the tie by adding an object of a distinct class to all but one of\n"
              "them, or by placing objects so that the layouts differ by more than the tolerance.\n"
              "See docs/lint-rules.md for the exact test."},
+    LintRule{"FC701", "signs-same-text", S::kWarning, "Two signs with the same text in different rooms.",
+             "Reading a sign tells the robot where it is only if the text is on one sign, or on\n"
+             "signs of one room (tmcl re-seeds particles wherever a read text can be read from, and\n"
+             "the text likelihood weighs them alike). Signs that name different rooms with the same\n"
+             "text (or two rooms with one name) make a reading ambiguous. Give the rooms distinct\n"
+             "names, or a sign its own `text`."},
+    LintRule{"FC702", "room-without-sign", S::kWarning, "A named room has no sign, on a level that has signs.",
+             "Each room's name 'corresponds to a text sign' (paper Sec. III-B); on a level that has\n"
+             "signs, a named room without one (corridors excepted) cannot be found by reading. Run\n"
+             "`floorcue signs place` or place one in the editor. Levels without any sign are not\n"
+             "checked: the map does not use signs."},
+    LintRule{"FC703", "sign-not-on-wall", S::kWarning, "A sign is not on a wall.",
+             "A sign hangs on a wall and faces the free space it is read from: the cell just behind\n"
+             "it (against its facing) must be occupied and the cell just in front free. Otherwise\n"
+             "its position or facing is wrong, and where it can be read from is wrong with it."},
+    LintRule{"FC704", "sign-unreadable", S::kWarning, "A sign cannot be read from any free cell.",
+             "No free cell lies within the reading distance (0.5 to 4 m) and angle (60 degrees off its\n"
+             "facing) of the sign with a clear line of sight: it faces a wall, or is boxed in. The\n"
+             "robot never reads it. Check its position and facing."},
+    LintRule{"FC705", "sign-without-text", S::kError, "A sign has no text and names no room with a name.",
+             "A sign shows its own `text`, or else the name of the room it names (`room`). This one\n"
+             "has neither: no text, and its room is missing or unnamed. Give it a text or a room."},
 };
 
 bool iequals(std::string_view a, std::string_view b) {

@@ -56,6 +56,11 @@ inline constexpr std::string_view kImportMapBlockMismatch = "FC501";
 inline constexpr std::string_view kImportUnusedRoomLabel = "FC502";
 inline constexpr std::string_view kImportWarning = "FC503";
 inline constexpr std::string_view kAmbiguousRooms = "FC601";
+inline constexpr std::string_view kSignSameText = "FC701";
+inline constexpr std::string_view kRoomWithoutSign = "FC702";
+inline constexpr std::string_view kSignNotOnWall = "FC703";
+inline constexpr std::string_view kSignUnreadable = "FC704";
+inline constexpr std::string_view kSignWithoutText = "FC705";
 }  // namespace rule
 
 }  // namespace floorcue

@@ -36,6 +36,8 @@ void report_import_warnings(const LintInputs& inputs, FindingSink& sink);
 // (rules_obstacles.cpp).
 void check_obstacles(const SemanticMap& map, LevelContext& level, const LintConfig& config,
                      FindingSink& sink);
+// FC701-FC705: text signs (rules_signs.cpp).
+void check_signs(LevelContext& level, FindingSink& sink);
 // FC601 (ambiguity_rule.cpp).
 void check_ambiguity(const SemanticMap& map, LevelContext& level, const LintConfig& config,
                      FindingSink& sink);

@@ -9,7 +9,8 @@ namespace floorcue {
 
 namespace {
 
-using Json = nlohmann::ordered_json;
+// Named apart from log_parse.cpp's Json (nlohmann::json): unity builds put the two in one unit.
+using WriterJson = nlohmann::ordered_json;
 
 // JSON has no NaN or infinity: such a value would be written as null and not read back.
 double finite(double v, const char* what) {
@@ -17,20 +18,20 @@ double finite(double v, const char* what) {
   return v;
 }
 
-Json pose_json(const Pose2& p) {
-  return Json::array({finite(p.x_m, "a pose"), finite(p.y_m, "a pose"), finite(p.yaw_rad, "a pose")});
+WriterJson pose_json(const Pose2& p) {
+  return WriterJson::array({finite(p.x_m, "a pose"), finite(p.y_m, "a pose"), finite(p.yaw_rad, "a pose")});
 }
 
-Json header_json(const LogHeader& h) {
-  Json j;
+WriterJson header_json(const LogHeader& h) {
+  WriterJson j;
   j["type"] = "header";
   j["format"] = kLogFormat;
   j["version"] = kLogVersion;
   if (!h.robot.empty()) j["robot"] = h.robot;
   if (!h.notes.empty()) j["notes"] = h.notes;
-  j["lidars"] = Json::array();
+  j["lidars"] = WriterJson::array();
   for (const LidarInfo& l : h.lidars) j["lidars"].push_back(sensor_json(l));
-  j["cameras"] = Json::array();
+  j["cameras"] = WriterJson::array();
   for (const CameraInfo& c : h.cameras) j["cameras"].push_back(sensor_json(c));
   return j;
 }
@@ -38,13 +39,13 @@ Json header_json(const LogHeader& h) {
 struct RecordJson {
   const LogHeader& header;
 
-  Json operator()(const OdomRecord& r) const {
+  WriterJson operator()(const OdomRecord& r) const {
     return {{"type", "odom"}, {"t", r.t_s}, {"pose", pose_json(r.pose)}};
   }
-  Json operator()(const GroundTruthRecord& r) const {
+  WriterJson operator()(const GroundTruthRecord& r) const {
     return {{"type", "ground_truth"}, {"t", r.t_s}, {"pose", pose_json(r.pose)}};
   }
-  Json operator()(const ScanRecord& r) const {
+  WriterJson operator()(const ScanRecord& r) const {
     if (r.lidar < 0 || static_cast<size_t>(r.lidar) >= header.lidars.size()) {
       throw Error("scan record refers to lidar index " + std::to_string(r.lidar) + ", not in the header");
     }
@@ -53,21 +54,21 @@ struct RecordJson {
       throw Error("scan of lidar \"" + l.id + "\" has " + std::to_string(r.ranges_m.size()) +
                   " ranges, the header says " + std::to_string(l.count));
     }
-    Json ranges = Json::array();
-    for (double v : r.ranges_m) ranges.push_back(std::isfinite(v) ? Json(v) : Json(nullptr));
+    WriterJson ranges = WriterJson::array();
+    for (double v : r.ranges_m) ranges.push_back(std::isfinite(v) ? WriterJson(v) : WriterJson(nullptr));
     return {{"type", "scan"}, {"t", r.t_s}, {"lidar", l.id}, {"ranges", std::move(ranges)}};
   }
-  Json operator()(const DetectionsRecord& r) const {
+  WriterJson operator()(const DetectionsRecord& r) const {
     if (r.camera < 0 || static_cast<size_t>(r.camera) >= header.cameras.size()) {
       throw Error("detections record refers to camera index " + std::to_string(r.camera) +
                   ", not in the header");
     }
-    Json objects = Json::array();
+    WriterJson objects = WriterJson::array();
     for (const Detection& d : r.objects) {
       objects.push_back(
           {{"class", d.class_name},
            {"confidence", finite(d.confidence, "a confidence")},
-           {"bbox", Json::array({finite(d.bbox_px[0], "a bbox"), finite(d.bbox_px[1], "a bbox"),
+           {"bbox", WriterJson::array({finite(d.bbox_px[0], "a bbox"), finite(d.bbox_px[1], "a bbox"),
                                  finite(d.bbox_px[2], "a bbox"), finite(d.bbox_px[3], "a bbox")})}});
     }
     return {{"type", "detections"},

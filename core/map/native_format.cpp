@@ -65,6 +65,20 @@ Json level_json(const Level& level) {
     objects_json.push_back(oj);
   }
   j["objects"] = objects_json;
+  std::vector<const Sign*> signs;
+  for (const Sign& s : level.signs) signs.push_back(&s);
+  std::stable_sort(signs.begin(), signs.end(), [](const Sign* a, const Sign* b) { return a->id < b->id; });
+  Json signs_json = Json::array();
+  for (const Sign* s : signs) {
+    Json sj = Json::object();
+    sj["id"] = s->id;
+    if (s->room_id >= 0) sj["room"] = s->room_id;
+    if (!s->text.empty()) sj["text"] = s->text;
+    sj["position"] = point_json(s->position);
+    sj["facing"] = canon(s->facing_rad);
+    signs_json.push_back(sj);
+  }
+  j["signs"] = signs_json;
   return j;
 }
 
@@ -143,6 +157,15 @@ SemanticMap map_from(const Json& doc) {
                 rect.at(3).get<double>()};
       level.objects.push_back(o);
     }
+    for (const Json& sj : lj.value("signs", Json::array())) {
+      Sign s;
+      s.id = sj.at("id").get<int>();
+      s.room_id = sj.value("room", -1);
+      s.text = sj.value("text", std::string());
+      s.position = point_from(sj.at("position"));
+      s.facing_rad = sj.at("facing").get<double>();
+      level.signs.push_back(std::move(s));
+    }
     map.levels.push_back(std::move(level));
   }
   return map;
@@ -176,10 +199,17 @@ void migrate_semantic_map_json(Json& doc, const std::string& file) {
                     std::to_string(SemanticMap::kVersion) + "); update floorcue",
                 {file, 0, 0, "/version"});
   }
-  // Each step upgrades version N to N + 1 in place. Version 1 is the first release, so there
-  // is no step yet; a change to the format adds `case N:` here and bumps kVersion.
+  // Each step upgrades version N to N + 1 in place; a change to the format adds `case N:`
+  // here and bumps kVersion.
   for (int from = version; from < SemanticMap::kVersion; ++from) {
     switch (from) {
+      case 1:  // 1 -> 2: levels have signs; a version 1 map has none
+        if (doc.contains("levels") && doc.at("levels").is_array()) {
+          for (Json& level : doc.at("levels")) {
+            if (level.is_object() && !level.contains("signs")) level["signs"] = Json::array();
+          }
+        }
+        break;
       default:
         break;
     }

@@ -25,6 +25,21 @@ Object* Level::find_object(int object_id) {
       std::as_const(*this).find_object(object_id));  // NOLINT(cppcoreguidelines-pro-type-const-cast)
 }
 
+const Sign* Level::find_sign(int sign_id) const {
+  const auto it =
+      std::find_if(signs.begin(), signs.end(), [sign_id](const Sign& s) { return s.id == sign_id; });
+  return it == signs.end() ? nullptr : &*it;
+}
+Sign* Level::find_sign(int sign_id) {
+  return const_cast<Sign*>(std::as_const(*this).find_sign(sign_id));  // NOLINT(cppcoreguidelines-pro-type-const-cast)
+}
+
+std::string Level::sign_text(const Sign& sign) const {
+  if (!sign.text.empty()) return sign.text;
+  const Room* room = find_room(sign.room_id);
+  return room == nullptr ? std::string() : room->name;
+}
+
 std::vector<int> Level::rooms_at(const Point2& p) const {
   std::vector<int> ids;
   for (const Room& r : rooms) {
@@ -67,12 +82,20 @@ int SemanticMap::next_object_id() const {
   return next;
 }
 
+int SemanticMap::next_sign_id() const {
+  int next = 1;
+  for (const Level& l : levels)
+    for (const Sign& s : l.signs) next = std::max(next, s.id + 1);
+  return next;
+}
+
 void SemanticMap::sort_elements() {
   for (Level& l : levels) {
     std::stable_sort(l.rooms.begin(), l.rooms.end(),
                      [](const Room& a, const Room& b) { return a.id < b.id; });
     std::stable_sort(l.objects.begin(), l.objects.end(),
                      [](const Object& a, const Object& b) { return a.id < b.id; });
+    std::stable_sort(l.signs.begin(), l.signs.end(), [](const Sign& a, const Sign& b) { return a.id < b.id; });
   }
 }
 

@@ -53,6 +53,18 @@ struct Object {
   friend bool operator==(const Object&, const Object&) = default;
 };
 
+// A text sign (issue 28). The paper gives each room "a name, corresponding to a text sign"
+// (Sec. III-B); TMCL (Zimmerman et al., IROS 2022) localizes by reading them. A sign is a text
+// at a place on a wall, facing the side it is read from.
+struct Sign {
+  int id = 0;
+  int room_id = -1;         // the room it names; -1 = none (a sign of its own text)
+  std::string text;         // "" = the named room's name
+  Point2 position{0, 0};    // on a wall, map metres
+  double facing_rad = 0.0;  // map-frame direction its face points to, towards its readers
+  friend bool operator==(const Sign&, const Sign&) = default;
+};
+
 // The floor plan of one level: an image with map_server parameters, loaded into a grid.
 struct FloorPlan {
   std::string image;       // path relative to the map file's folder (or absolute)
@@ -66,18 +78,24 @@ struct Level {
   FloorPlan floor_plan;
   std::vector<Room> rooms;
   std::vector<Object> objects;
+  std::vector<Sign> signs;
 
   [[nodiscard]] const Room* find_room(int room_id) const;
   [[nodiscard]] Room* find_room(int room_id);
   [[nodiscard]] const Object* find_object(int object_id) const;
   [[nodiscard]] Object* find_object(int object_id);
+  [[nodiscard]] const Sign* find_sign(int sign_id) const;
+  [[nodiscard]] Sign* find_sign(int sign_id);
+  // What the sign says: its own text, else its room's name ("" if neither).
+  [[nodiscard]] std::string sign_text(const Sign& sign) const;
   // Rooms whose region contains the point (normally zero or one).
   [[nodiscard]] std::vector<int> rooms_at(const Point2& p) const;
 };
 
 struct SemanticMap {
   static constexpr const char* kFormat = "floorcue-semantic-map";
-  static constexpr int kVersion = 1;
+  // 2: levels have signs (issue 28); version 1 files load with none.
+  static constexpr int kVersion = 2;
 
   std::string name;
   std::vector<ObjectClass> classes;
@@ -95,7 +113,8 @@ struct SemanticMap {
   // Smallest id not used by any room (objects: by any object) on any level.
   [[nodiscard]] int next_room_id() const;
   [[nodiscard]] int next_object_id() const;
-  // Sorts rooms and objects by id on every level, classes keep their order.
+  [[nodiscard]] int next_sign_id() const;
+  // Sorts rooms, objects and signs by id on every level, classes keep their order.
   void sort_elements();
 };
 

@@ -14,6 +14,9 @@ namespace floorcue {
 
 namespace {
 
+// Signs are drawn in one dark blue, their plaque thick and their facing an arrow.
+constexpr Rgb kSignColor{0x1f, 0x3a, 0x93};
+
 constexpr const char* kNoCategory = "(no category)";
 
 // Text, legend and margins grow with the scale so that a picture reads alike at any scale.
@@ -167,6 +170,13 @@ Legend map_legend(const SemanticMap& map, const Level& level, const RenderOption
   if (!level.objects.empty()) {
     legend.sections.push_back(class_section(map, level, alpha_from_opacity(options.object_fill_opacity)));
   }
+  if (!level.signs.empty()) {
+    LegendSection signs;
+    signs.title = "Signs";
+    signs.entries.push_back({"text sign (" + std::to_string(level.signs.size()) + "), arrow: facing",
+                             with_alpha(kSignColor), kSignColor, SwatchKind::kLine});
+    legend.sections.push_back(std::move(signs));
+  }
   return legend;
 }
 
@@ -225,6 +235,13 @@ void draw_map_content(Canvas& canvas, const SemanticMap& map, const Level& level
     // outline kObstacleOutline times as thick.
     const int thickness = is_lidar_obstacle(map, *o) ? kObstacleOutline * outline_px : outline_px;
     canvas.outline_rect(o->rect, with_alpha(c), thickness);
+  }
+  // A sign: a plaque along its wall and an arrow the way it faces, towards its readers.
+  for (const Sign& s : level.signs) {
+    const Point2 facing(std::cos(s.facing_rad), std::sin(s.facing_rad));
+    const Point2 along(-facing.y(), facing.x());
+    canvas.line(s.position - 0.2 * along, s.position + 0.2 * along, with_alpha(kSignColor), 3 * outline_px);
+    canvas.arrow(s.position, s.position + 0.45 * facing, with_alpha(kSignColor), outline_px, scaled(l.ui, 5));
   }
   if (!options.room_labels) return;
   for (const Room* r : rooms) {

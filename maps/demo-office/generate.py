@@ -4,7 +4,8 @@
 Writes, next to this script:
   demo-office.png            the floor plan: free 254, wall 0, outside 205 (map_saver's values)
   demo-office.yaml           its map_server parameters
-  demo-office.floorcue.json  the semantic map (run `floorcue fmt` on it afterwards)
+  demo-office.floorcue.json  the semantic map, without signs (then run `floorcue signs place
+                             demo-office.floorcue.json --in-place` and `floorcue fmt` on it)
 
 One floor: a corridor with four congruent 4 x 5 m rooms on each side (six offices, a kitchen
 and a meeting room). The walls are point-symmetric: turning the floor plan by 180 degrees about
@@ -193,7 +194,7 @@ def semantic_map():
     ]
     return {
         "format": "floorcue-semantic-map",
-        "version": 1,
+        "version": 2,
         "name": "demo-office",
         "metadata": {
             "generator": "maps/demo-office/generate.py",

@@ -175,7 +175,7 @@ void add_map_cases(std::vector<BadInputCase>& out) {
   add(kNative, "wrong type: version is a string", map_with("\"version\": 1", "\"version\": \"1\""),
       "<tmp>/bad.floorcue.json:3: /version: expected an integer (got string \"1\")");
   add(kNative, "newer format version", map_with("\"version\": 1", "\"version\": 99"),
-      "<tmp>/bad.floorcue.json:3: /version: map format version 99 is newer than this floorcue reads (1); "
+      "<tmp>/bad.floorcue.json:3: /version: map format version 99 is newer than this floorcue reads (2); "
       "update floorcue");
   add(kNative, "wrong type: categories is an object",
       map_with("\"categories\": [\"office\"]", "\"categories\": {\"office\": 1}"),

@@ -88,7 +88,7 @@ TEST(LintNativeFile, NewerFormatVersionIsASchemaFinding) {
   TempDir dir;
   const auto path = write_map(dir, two_rooms());
   std::string text = read_text(path);
-  text.replace(text.find("\"version\": 1"), 12, "\"version\": 7");
+  text.replace(text.find("\"version\": 2"), 12, "\"version\": 7");
   write_text(path, text);
   const LintReport report = lint_native_file(path, {});
   ASSERT_EQ(rules_of(report), std::vector<std::string>{"FC101"});

@@ -17,7 +17,7 @@ using test::write_text;
 // A hand-written map in canonical form: saving it after loading must give these bytes.
 constexpr const char* kCanonical = R"({
   "format": "floorcue-semantic-map",
-  "version": 1,
+  "version": 2,
   "name": "tiny",
   "metadata": {
     "author": "test",
@@ -76,11 +76,35 @@ constexpr const char* kCanonical = R"({
           "class": "person",
           "rect": [-0.5, 2.5, -0.25, 2.75]
         }
+      ],
+      "signs": [
+        {
+          "id": 2,
+          "room": 1,
+          "position": [0.75, 2.75],
+          "facing": 0.0
+        },
+        {
+          "id": 5,
+          "text": "Exit",
+          "position": [-1.25, 3.0],
+          "facing": -1.570796
+        }
       ]
     }
   ]
 }
 )";
+
+// kCanonical as version 1 wrote it: no signs.
+std::string version_one() {
+  std::string s = kCanonical;
+  s.replace(s.find("\"version\": 2"), 12, "\"version\": 1");
+  const size_t from = s.find(",\n      \"signs\"");
+  const size_t to = s.find("\n    }\n  ]\n}");
+  s.erase(from, to - from);
+  return s;
+}
 
 void write_plan(const std::filesystem::path& p) {
   cv::Mat img(3, 4, CV_8UC1, cv::Scalar(254));
@@ -112,6 +136,29 @@ TEST(NativeFormat, LoadsEveryField) {
   ASSERT_EQ(l.objects.size(), 2u);
   EXPECT_EQ(l.objects[1].rect, (Rect{-0.5, 2.5, -0.25, 2.75}));
   EXPECT_EQ(m.metadata["author"], "test");
+  ASSERT_EQ(l.signs.size(), 2u);
+  EXPECT_EQ(l.signs[0].room_id, 1);
+  EXPECT_EQ(l.signs[0].text, "");
+  EXPECT_EQ(l.sign_text(l.signs[0]), "Office 1");  // a sign without text shows its room's name
+  EXPECT_EQ(l.signs[1].room_id, -1);
+  EXPECT_EQ(l.sign_text(l.signs[1]), "Exit");
+  EXPECT_EQ(l.signs[1].position, Point2(-1.25, 3.0));
+  EXPECT_DOUBLE_EQ(l.signs[1].facing_rad, -1.570796);
+}
+
+TEST(NativeFormat, VersionOneMapsLoadWithoutSignsAndSaveAsVersionTwo) {
+  const std::string old = version_one();
+  ASSERT_EQ(old.find("signs"), std::string::npos) << old;
+  SemanticMap m = parse_semantic_map(old, "old.floorcue.json", {.load_images = false});
+  EXPECT_TRUE(m.levels[0].signs.empty());
+  EXPECT_EQ(m.levels[0].objects.size(), 2u);  // nothing else is lost
+  const std::string saved = to_canonical_text(m);
+  EXPECT_NE(saved.find("\"version\": 2"), std::string::npos);
+  EXPECT_NE(saved.find("\"signs\": []"), std::string::npos) << saved;
+  // Adding kCanonical's signs to the migrated map gives kCanonical.
+  m.levels[0].signs = parse_semantic_map(kCanonical, "new.floorcue.json", {.load_images = false}).levels[0].signs;
+  m.metadata = parse_semantic_map(kCanonical, "new.floorcue.json", {.load_images = false}).metadata;
+  EXPECT_EQ(to_canonical_text(m), kCanonical);
 }
 
 TEST(NativeFormat, LidarObstacleDefaultsToThePapersChoiceWhenAbsent) {
@@ -182,6 +229,10 @@ TEST(NativeFormat, RandomMapsRoundTrip) {
                                m.classes[static_cast<size_t>(o)].name,
                                {coord(rng), coord(rng), coord(rng), coord(rng)}});
     }
+    for (int k = count(rng); k > 0; --k) {
+      level.signs.push_back({50 - k, k % 2 == 0 ? k * 3 : -1, k % 3 == 0 ? "" : "sign " + std::to_string(k),
+                             {coord(rng), coord(rng)}, coord(rng) / 10.0});
+    }
     m.levels.push_back(level);
     const std::string once = to_canonical_text(m);
     const SemanticMap back = parse_semantic_map(once, "random.floorcue.json", {.load_images = false});
@@ -244,7 +295,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadMap{"MissingImage", with("\"plan.png\"", "\"missing.png\""), "floor plan image not found"},
         BadMap{"MissingImagePointer", with("\"plan.png\"", "\"missing.png\""), "/levels/0/floor_plan/image"},
         BadMap{"WrongFormat", with("floorcue-semantic-map", "something-else"), "/format"},
-        BadMap{"NewerVersion", with("\"version\": 1", "\"version\": 7"), "newer than this floorcue reads"},
+        BadMap{"NewerVersion", with("\"version\": 2", "\"version\": 7"), "newer than this floorcue reads"},
+        BadMap{"SignWithoutFacing", with("\"facing\": 0.0", "\"facin\": 0.0"), "/levels/0/signs/0"},
+        BadMap{"SignEmptyText", with("\"text\": \"Exit\"", "\"text\": \"\""), "/levels/0/signs/1/text"},
         BadMap{"DuplicateKey", with("\"name\": \"tiny\",", "\"name\": \"tiny\",\n  \"name\": \"again\","),
                "duplicate key \"name\""},
         BadMap{"NoLevels", with("\"levels\": [", "\"levels\": [], \"x\": ["), "/"}),

@@ -178,7 +178,11 @@ TEST(DemoOfficeMap, RendersRoomsInTheirCategoryTintsDoorsInTheirColourAndALegend
               return x > n.x_min_m - 0.15 && x < n.x_max_m + 0.15 && y > n.y_min_m - 0.15 &&
                      y < n.y_max_m + 0.15;
             });
-        if (near_object) continue;
+        // Signs: a 0.4 m plaque on the wall and a 0.45 m arrow into the corridor.
+        const bool near_sign = std::any_of(level.signs.begin(), level.signs.end(), [&](const Sign& s) {
+          return std::abs(x - s.position.x()) < 0.35 && std::abs(y - s.position.y()) < 0.6;
+        });
+        if (near_object || near_sign) continue;
         ++checked;
         wrong += pixel(p) == kTint.at(r.category) ? 0 : 1;
       }
