@@ -102,8 +102,8 @@ int run_simulate(const SimulateOptions& o) {
   std::printf("log:        %s (%zu records)\n", o.output.c_str(), s.records);
   std::printf("run:        %.1f s, %.1f m driven, seed %llu\n", s.duration_s, s.distance_m,
               static_cast<unsigned long long>(config.seed));
-  std::printf("sensors:    %zu scans, %zu images with %zu detections\n", s.scans, s.detection_images,
-              s.detections);
+  std::printf("sensors:    %zu scans, %zu images with %zu detections, %zu text reads\n", s.scans,
+              s.detection_images, s.detections, s.text_reads);
   std::printf("world:      %zu objects, %zu closed doors, %d clutter boxes, %d people\n", s.world_objects,
               s.closed_doors, s.clutter_boxes, config.world.people);
   std::string rooms;

@@ -24,7 +24,8 @@ AuditLog read_audit_log(const std::filesystem::path& log,
                             out.detections.push_back(std::move(d));
                           },
                           [&](const ScanRecord&) { ++out.scans; },
-                          [&](const GroundTruthRecord& g) { truth.push_back(g); }, [](const OdomRecord&) {}},
+                          [&](const GroundTruthRecord& g) { truth.push_back(g); }, [](const OdomRecord&) {},
+                          [](const TextRecord&) {}},
                *record);
   }
   if (out.detections.empty() || out.detection_count == 0) {

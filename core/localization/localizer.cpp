@@ -14,6 +14,7 @@ namespace {
 constexpr uint64_t kMainStream = 1;
 constexpr uint64_t kMotionStream = 2;
 constexpr uint64_t kKldStream = 3;
+constexpr uint64_t kTextStream = 4;
 
 MotionModel make_motion_model(const MotionSection& m) {
   // The section's floor replaces the model's own.
@@ -69,6 +70,21 @@ Localizer::Localizer(const SemanticMap& map, size_t level_index, const LogHeader
                   std::to_string(map.classes.size()));
     }
     semantic_.emplace(*visibility, grid_, config_.semantic.model);
+    if (config_.text.likelihood.enabled && !level_.signs.empty()) {
+      text_model_.emplace(level_, header, config_.text.reading, config_.text.likelihood);
+      if (text_model_->empty()) text_model_.reset();
+    }
+  }
+  // tmcl re-seeds from signs; smcl and hsmcl too where the map has signs, unless text.reseed
+  // is off (docs/localizer.md, "Text signs").
+  const bool reseeds = uses_signs(config_.method) ||
+                       (uses_semantics(config_.method) && config_.text.reseed && !level_.signs.empty());
+  if (reseeds) {
+    signs_.emplace(level_, header, config_.text);
+    if (uses_signs(config_.method) && signs_->empty()) {
+      throw Error(std::string("method ") + to_string(config_.method) + " needs text signs in the map (level \"" +
+                  level_.id + "\" has none that can be read; `floorcue signs place MAP` adds door signs)");
+    }
   }
   if (config_.initial_pose) {
     init_gaussian(particles_, config_.particles, config_.initial_pose->mean, config_.initial_pose->stddev,
@@ -133,7 +149,9 @@ void Localizer::correct(double t_s, UpdateKind kind, const Reweight& reweight) {
   stats_.particles_min = stats_.particles_min == 0 ? particles_.size() : std::min(stats_.particles_min, particles_.size());
   stats_.particles_max = std::max(stats_.particles_max, particles_.size());
   stats_.particles_sum += particles_.size();
-  ++(kind == UpdateKind::kLidar ? stats_.lidar_updates : stats_.semantic_updates);
+  ++(kind == UpdateKind::kLidar      ? stats_.lidar_updates
+     : kind == UpdateKind::kSemantic ? stats_.semantic_updates
+                                     : stats_.text_updates);
   if (on_update) on_update({t_s, kind, resampled});
 }
 
@@ -218,6 +236,7 @@ void Localizer::process(const LogRecord& record) {
                    interpreter_.add(r, *pending_frame_);
                  },
                  [](const GroundTruthRecord&) {},  // evaluation only: never used to localize
+                 [&](const TextRecord& r) { handle_text(r); },
              },
              record);
 }
@@ -308,6 +327,29 @@ void Localizer::flush_frame() {
   odom_at_last_semantic_ = odom_now;
   correct(frame.t_s, UpdateKind::kSemantic,
           [&](size_t begin, size_t end) { semantic_->reweight(particles_, begin, end, frame.cues); });
+}
+
+void Localizer::handle_text(const TextRecord& text) {
+  if (!initialized_) return;
+  if (text_model_) {
+    const std::vector<TextModel::Cue> cues = text_model_->cues(text, config_.text.min_confidence);
+    // Gated as the semantic update: a sign in view for seconds is read many times over.
+    const Pose2 odom_now = last_odom_.value_or(Pose2{});
+    if (!cues.empty() &&
+        (!had_text_update_ || config_.update.moved_enough(between(odom_at_last_text_, odom_now)))) {
+      had_text_update_ = true;
+      odom_at_last_text_ = odom_now;
+      correct(text.t_s, UpdateKind::kText,
+              [&](size_t begin, size_t end) { text_model_->reweight(particles_, begin, end, cues); });
+    }
+  }
+  if (!signs_) return;
+  apply_pending_motion();  // the re-seeded particles stand for the pose now
+  Rng rng = Rng::for_stream(config_.seed, kTextStream, text_records_++);
+  const size_t moved = signs_->apply(text, particles_, rng);
+  if (moved == 0) return;
+  stats_.text_reseeded_particles += moved;
+  estimate_ = estimate_pose(particles_, config_.estimate, pool_.get());
 }
 
 void Localizer::maybe_initialize(double t_s) {

@@ -18,12 +18,14 @@
 #include "core/localization/room_classifier.hpp"
 #include "core/localization/room_inference.hpp"
 #include "core/localization/semantic_model.hpp"
+#include "core/localization/sign_reseeding.hpp"
+#include "core/localization/text_model.hpp"
 #include "core/log/log_records.hpp"
 #include "core/map/semantic_map.hpp"
 
 namespace floorcue {
 
-enum class UpdateKind { kLidar, kSemantic };
+enum class UpdateKind { kLidar, kSemantic, kText };
 
 // One correction of the filter, reported to Localizer::on_update.
 struct FilterUpdate {
@@ -37,18 +39,20 @@ struct LocalizerStats {
   size_t merged_scans = 0;
   size_t lidar_updates = 0;     // scans that passed the d_xy / d_theta gate
   size_t semantic_updates = 0;  // detection frames with at least one cue
+  size_t text_updates = 0;      // smcl / hsmcl: text records with a read that resembles a sign
   size_t detection_frames = 0;
   size_t resamplings = 0;
   size_t injected_particles = 0;
   size_t reinitializations = 0;  // every particle had weight 0: restarted globally
   size_t unknown_class_detections = 0;
+  size_t text_reseeded_particles = 0;  // tmcl: particles moved to where a read sign is readable
   // Particles after each correction (they vary with KLD-sampling): least, most, and the sum
-  // over the lidar_updates + semantic_updates corrections.
+  // over the lidar_updates + semantic_updates + text_updates corrections.
   size_t particles_min = 0;
   size_t particles_max = 0;
   size_t particles_sum = 0;
   [[nodiscard]] double particles_mean() const {
-    const size_t n = lidar_updates + semantic_updates;
+    const size_t n = lidar_updates + semantic_updates + text_updates;
     return n == 0 ? 0.0 : static_cast<double>(particles_sum) / static_cast<double>(n);
   }
   std::string initialization;    // how the particles were first drawn
@@ -97,6 +101,7 @@ class Localizer {
   void handle_odometry(const OdomRecord& odom);
   void handle_scan(const MergedScan& scan);
   void flush_frame();
+  void handle_text(const TextRecord& text);
   void apply_pending_motion();
   void draw_motion_noise();
   bool resample_if_needed();
@@ -117,6 +122,8 @@ class Localizer {
   CellSampler free_cells_;
   const RoomClassifier* rooms_ = nullptr;
   std::optional<RoomInference> room_inference_;
+  std::optional<SignReseeder> signs_;     // tmcl
+  std::optional<TextModel> text_model_;  // smcl, hsmcl on maps with signs
   std::unique_ptr<ParallelBlocks> pool_;
   Rng rng_;
 
@@ -133,10 +140,13 @@ class Localizer {
   Pose2 chunk_;
   Pose2 applied_;
   uint64_t noise_draws_ = 0;
+  uint64_t text_records_ = 0;
   Pose2 odom_at_last_lidar_;
   bool had_lidar_update_ = false;
   Pose2 odom_at_last_semantic_;
   bool had_semantic_update_ = false;
+  Pose2 odom_at_last_text_;
+  bool had_text_update_ = false;
 
   std::optional<DetectionFrame> pending_frame_;
   struct TimedCone {

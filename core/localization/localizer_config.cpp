@@ -139,15 +139,17 @@ const char* to_string(Method method) {
       return "smcl";
     case Method::kHsmcl:
       return "hsmcl";
+    case Method::kTmcl:
+      return "tmcl";
   }
   return "?";
 }
 
 Method method_from_string(const std::string& name) {
-  for (Method m : {Method::kMcl, Method::kHmcl, Method::kSmcl, Method::kHsmcl}) {
+  for (Method m : {Method::kMcl, Method::kHmcl, Method::kSmcl, Method::kHsmcl, Method::kTmcl}) {
     if (name == to_string(m)) return m;
   }
-  throw Error("unknown method \"" + name + "\" (expected mcl, hmcl, smcl or hsmcl)");
+  throw Error("unknown method \"" + name + "\" (expected mcl, hmcl, smcl, hsmcl or tmcl)");
 }
 
 LocalizerConfig parse_localizer_config(std::string_view text, const std::string& file) {
@@ -183,6 +185,19 @@ LocalizerConfig parse_localizer_config(std::string_view text, const std::string&
   read_if_present(rooms, "max_wait_s", c.rooms.max_wait_s);
   read_if_present(rooms, "min_probability", c.rooms.min_probability);
   read_if_present(rooms, "uniform_fraction", c.rooms.uniform_fraction);
+  const Json& text_section = section(j, "text");
+  read_if_present(text_section, "min_confidence", c.text.min_confidence);
+  read_if_present(text_section, "injection_ratio", c.text.injection_ratio);
+  read_if_present(text_section, "yaw_sigma_rad", c.text.yaw_sigma_rad);
+  read_if_present(text_section, "reseed", c.text.reseed);
+  read_if_present(text_section, "max_range_m", c.text.reading.max_range_m);
+  read_if_present(text_section, "min_range_m", c.text.reading.min_range_m);
+  read_if_present(text_section, "max_angle_rad", c.text.reading.max_angle_rad);
+  const Json& likelihood = section(text_section, "likelihood");
+  read_if_present(likelihood, "enabled", c.text.likelihood.enabled);
+  read_if_present(likelihood, "min_similarity", c.text.likelihood.min_similarity);
+  read_if_present(likelihood, "epsilon", c.text.likelihood.epsilon);
+  read_if_present(likelihood, "bearing_sigma_rad", c.text.likelihood.bearing_sigma_rad);
   read_if_present(section(j, "estimate"), "converged_xy_std_m", c.estimate.converged_xy_std_m);
   read_if_present(section(j, "estimate"), "converged_yaw_std_rad", c.estimate.converged_yaw_std_rad);
   read_if_present(j, "free_space_only", c.free_space_only);
@@ -249,6 +264,18 @@ Json to_json(const LocalizerConfig& c) {
                 {"max_wait_s", c.rooms.max_wait_s},
                 {"min_probability", c.rooms.min_probability},
                 {"uniform_fraction", c.rooms.uniform_fraction}};
+  j["text"] = {{"min_confidence", c.text.min_confidence},
+               {"injection_ratio", c.text.injection_ratio},
+               {"yaw_sigma_rad", c.text.yaw_sigma_rad},
+               {"reseed", c.text.reseed},
+               {"max_range_m", c.text.reading.max_range_m},
+               {"min_range_m", c.text.reading.min_range_m},
+               {"max_angle_rad", c.text.reading.max_angle_rad},
+               {"likelihood",
+                {{"enabled", c.text.likelihood.enabled},
+                 {"min_similarity", c.text.likelihood.min_similarity},
+                 {"epsilon", c.text.likelihood.epsilon},
+                 {"bearing_sigma_rad", c.text.likelihood.bearing_sigma_rad}}}};
   j["estimate"] = {{"converged_xy_std_m", c.estimate.converged_xy_std_m},
                    {"converged_yaw_std_rad", c.estimate.converged_yaw_std_rad}};
   j["free_space_only"] = c.free_space_only;

@@ -15,6 +15,7 @@
 #include "core/localization/pose_estimate.hpp"
 #include "core/localization/resampling.hpp"
 #include "core/localization/semantic_model.hpp"
+#include "core/localization/text_model.hpp"
 #include "core/map/lidar_obstacles.hpp"
 
 namespace floorcue {
@@ -25,11 +26,13 @@ enum class Method {
   kHmcl,   // + room-category initialisation (Sec. III-F)
   kSmcl,   // + semantic visibility model (Sec. III-D) and dynamic-object beam masking
   kHsmcl,  // both
+  kTmcl,   // MCL + text signs re-seed particles (TMCL, Zimmerman et al. IROS 2022, as the paper's code)
 };
 [[nodiscard]] const char* to_string(Method method);
 [[nodiscard]] Method method_from_string(const std::string& name);  // Error for unknown names
 [[nodiscard]] inline bool uses_semantics(Method m) { return m == Method::kSmcl || m == Method::kHsmcl; }
 [[nodiscard]] inline bool uses_rooms(Method m) { return m == Method::kHmcl || m == Method::kHsmcl; }
+[[nodiscard]] inline bool uses_signs(Method m) { return m == Method::kTmcl; }
 
 // omni: cross-coupled noise (nav2 AMCL, Beluga), the default; omni_paper: the paper's
 // per-component model (an ablation); diff_drive: Probabilistic Robotics' odometry model.
@@ -133,6 +136,7 @@ struct LocalizerConfig {
   ResamplingSection resampling;
   RecoverySection recovery;
   RoomsSection rooms;
+  TextConfig text;  // text records: tmcl re-seeds, smcl / hsmcl weigh (text_model.hpp)
   EstimateConfig estimate;
   // Particles outside the free space of the floor plan get weight 0 at every correction.
   bool free_space_only = true;

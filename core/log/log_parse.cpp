@@ -222,6 +222,38 @@ DetectionsRecord parse_detections(const Json& j, const LogHeader& header, const 
   return r;
 }
 
+TextRead parse_text_read(const Json& v, const std::string& p, const Place& at) {
+  object_at(v, p, at, "a text read");
+  TextRead r;
+  r.text = string(v, "text", p, at);
+  r.confidence = number(v, "confidence", p, at);
+  if (const auto bbox = v.find("bbox"); bbox != v.end()) {
+    if (!bbox->is_array() || bbox->size() != 4 ||
+        !std::all_of(bbox->begin(), bbox->end(), [](const Json& e) { return e.is_number(); })) {
+      at.fail(child(p, "bbox"), "field \"bbox\" must be [u_min, v_min, u_max, v_max] of 4 numbers");
+    }
+    r.bbox_px = std::array<double, 4>{(*bbox)[0].get<double>(), (*bbox)[1].get<double>(), (*bbox)[2].get<double>(),
+                                      (*bbox)[3].get<double>()};
+  }
+  if (const auto bearing = v.find("bearing"); bearing != v.end()) {
+    if (!bearing->is_number()) at.fail(child(p, "bearing"), "field \"bearing\" must be a number (radians)");
+    r.bearing_rad = bearing->get<double>();
+  }
+  return r;
+}
+
+TextRecord parse_text(const Json& j, const LogHeader& header, const Place& at) {
+  TextRecord r;
+  const std::string id = string(j, "camera", "", at);
+  r.camera = header.camera_index(id);
+  if (r.camera < 0) at.fail("/camera", "unknown camera \"" + id + "\" (not in the header)");
+  const Json& reads = required(j, "reads", "", at);
+  if (!reads.is_array()) at.fail("/reads", "field \"reads\" must be an array");
+  r.reads.reserve(reads.size());
+  for (size_t i = 0; i < reads.size(); ++i) r.reads.push_back(parse_text_read(reads[i], child("/reads", i), at));
+  return r;
+}
+
 }  // namespace
 
 bool is_blank_line(std::string_view line) {
@@ -261,7 +293,8 @@ ParsedLine parse_log_record(std::string_view line, const LogHeader& header, cons
   const Json j = parse_line_json(line, at);
   object_at(j, "", at, "a record");
   const std::string type = string(j, "type", "", at);
-  const bool known = type == "odom" || type == "scan" || type == "detections" || type == "ground_truth";
+  const bool known =
+      type == "odom" || type == "scan" || type == "detections" || type == "ground_truth" || type == "text";
   if (!known) {
     if (type == "header") at.fail("/type", "a second header (the header is line 1 only)");
     const auto t = j.find("t");  // unknown record types are ignored but still keep time order
@@ -276,6 +309,10 @@ ParsedLine parse_log_record(std::string_view line, const LogHeader& header, cons
     out.record = GroundTruthRecord{t_s, pose(j, "pose", "", at)};
   } else if (type == "scan") {
     ScanRecord r = parse_scan(j, header, at);
+    r.t_s = t_s;
+    out.record = std::move(r);
+  } else if (type == "text") {
+    TextRecord r = parse_text(j, header, at);
     r.t_s = t_s;
     out.record = std::move(r);
   } else {

@@ -22,6 +22,11 @@ bool operator==(const ScanRecord& a, const ScanRecord& b) {
                     [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); });
 }
 
+std::optional<double> TextRead::bearing(const CameraInfo& camera) const {
+  if (bbox_px) return camera.column_bearing_rad(0.5 * ((*bbox_px)[0] + (*bbox_px)[2]));
+  return bearing_rad;
+}
+
 double record_time_s(const LogRecord& record) {
   return std::visit([](const auto& r) { return r.t_s; }, record);
 }

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -100,6 +101,26 @@ struct DetectionsRecord {
   friend bool operator==(const DetectionsRecord&, const DetectionsRecord&) = default;
 };
 
+// One string a text recogniser read (docs/log-text-records.md, an extension of log v1): where
+// in the image it is, as a box in pixels or only as a bearing (or neither), and how sure.
+struct TextRead {
+  std::string text;
+  double confidence = 0.0;
+  std::optional<std::array<double, 4>> bbox_px;  // u_min, v_min, u_max, v_max
+  std::optional<double> bearing_rad;             // in the camera's planar frame, positive to the left
+  // The read's bearing: the box's centre column's, else the given bearing, else none.
+  [[nodiscard]] std::optional<double> bearing(const CameraInfo& camera) const;
+  friend bool operator==(const TextRead&, const TextRead&) = default;
+};
+
+// The text recogniser's output for one image of header camera `camera` (an index).
+struct TextRecord {
+  double t_s = 0.0;
+  int camera = 0;
+  std::vector<TextRead> reads;
+  friend bool operator==(const TextRecord&, const TextRecord&) = default;
+};
+
 // The true pose of `base` in `map`: for evaluation only, never for localizing.
 struct GroundTruthRecord {
   double t_s = 0.0;
@@ -107,7 +128,7 @@ struct GroundTruthRecord {
   friend bool operator==(const GroundTruthRecord&, const GroundTruthRecord&) = default;
 };
 
-using LogRecord = std::variant<OdomRecord, ScanRecord, DetectionsRecord, GroundTruthRecord>;
+using LogRecord = std::variant<OdomRecord, ScanRecord, DetectionsRecord, GroundTruthRecord, TextRecord>;
 
 [[nodiscard]] double record_time_s(const LogRecord& record);
 

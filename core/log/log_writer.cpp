@@ -76,6 +76,26 @@ struct RecordJson {
             {"camera", header.cameras[static_cast<size_t>(r.camera)].id},
             {"objects", std::move(objects)}};
   }
+  WriterJson operator()(const TextRecord& r) const {
+    if (r.camera < 0 || static_cast<size_t>(r.camera) >= header.cameras.size()) {
+      throw Error("text record refers to camera index " + std::to_string(r.camera) + ", not in the header");
+    }
+    WriterJson reads = WriterJson::array();
+    for (const TextRead& read : r.reads) {
+      WriterJson j = {{"text", read.text}, {"confidence", finite(read.confidence, "a confidence")}};
+      if (read.bbox_px) {
+        const auto& b = *read.bbox_px;
+        j["bbox"] = WriterJson::array({finite(b[0], "a bbox"), finite(b[1], "a bbox"), finite(b[2], "a bbox"),
+                                       finite(b[3], "a bbox")});
+      }
+      if (read.bearing_rad) j["bearing"] = finite(*read.bearing_rad, "a bearing");
+      reads.push_back(std::move(j));
+    }
+    return {{"type", "text"},
+            {"t", r.t_s},
+            {"camera", header.cameras[static_cast<size_t>(r.camera)].id},
+            {"reads", std::move(reads)}};
+  }
 };
 
 }  // namespace

@@ -144,6 +144,22 @@ SensorRig parse_sensor_rig(std::string_view text, const std::string& file) {
     read_if_present(*it, "confusion_probability", d.confusion_probability);
     read_if_present(*it, "bbox_sigma_px", d.bbox_sigma_px);
   }
+  if (const auto it = j.find("text_reader"); it != j.end()) {
+    TextReaderModel& t = rig.text_reader;
+    read_if_present(*it, "enabled", t.enabled);
+    read_if_present(*it, "max_range_m", t.reading.max_range_m);
+    read_if_present(*it, "min_range_m", t.reading.min_range_m);
+    read_if_present(*it, "max_angle_rad", t.reading.max_angle_rad);
+    read_if_present(*it, "read_probability", t.read_probability);
+    read_if_present(*it, "partial_probability", t.partial_probability);
+    read_if_present(*it, "confusion_probability", t.confusion_probability);
+    read_if_present(*it, "spurious_per_image", t.spurious_per_image);
+    read_if_present(*it, "confidence_mean", t.confidence_mean);
+    read_if_present(*it, "confidence_sigma", t.confidence_sigma);
+    read_if_present(*it, "spurious_confidence_mean", t.spurious_confidence_mean);
+    read_if_present(*it, "bbox_sigma_px", t.bbox_sigma_px);
+    read_if_present(*it, "sign_width_m", t.sign_width_m);
+  }
   return rig;
 }
 
@@ -196,6 +212,20 @@ Json to_json(const SensorRig& rig) {
                    {"false_positive_confidence_mean", d.false_positive_confidence_mean},
                    {"confusion_probability", d.confusion_probability},
                    {"bbox_sigma_px", d.bbox_sigma_px}};
+  const TextReaderModel& t = rig.text_reader;
+  j["text_reader"] = {{"enabled", t.enabled},
+                      {"max_range_m", t.reading.max_range_m},
+                      {"min_range_m", t.reading.min_range_m},
+                      {"max_angle_rad", t.reading.max_angle_rad},
+                      {"read_probability", t.read_probability},
+                      {"partial_probability", t.partial_probability},
+                      {"confusion_probability", t.confusion_probability},
+                      {"spurious_per_image", t.spurious_per_image},
+                      {"confidence_mean", t.confidence_mean},
+                      {"confidence_sigma", t.confidence_sigma},
+                      {"spurious_confidence_mean", t.spurious_confidence_mean},
+                      {"bbox_sigma_px", t.bbox_sigma_px},
+                      {"sign_width_m", t.sign_width_m}};
   return j;
 }
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/log/log_records.hpp"
+#include "core/sim/text_reader.hpp"
 
 namespace floorcue::sim {
 
@@ -82,6 +83,7 @@ struct SensorRig {
   OdometryNoise odometry;
   LidarNoise lidar_noise;
   DetectorModel detector;
+  TextReaderModel text_reader;
 
   // The log header of a simulated log: the rig's sensors.
   [[nodiscard]] LogHeader log_header(const std::string& notes) const;

@@ -1,4 +1,5 @@
 #include "core/sim/simulator.hpp"
+#include "core/sim/text_reader.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +26,8 @@ enum Stream : uint64_t {
   kOdomStream,
   kPeopleStream,
   kLidarStream,
-  kCameraStream
+  kCameraStream,
+  kTextStream,  // last: a stream of its own, so logs of maps without signs stay as they were
 };
 
 constexpr double kTrajectoryDt = 0.01;  // the true motion is sampled at 100 Hz
@@ -115,11 +117,6 @@ struct Person {
   Timeline track;
 };
 
-struct Camera {
-  const CameraInfo* info;
-  double left_rad;   // bearing of column 0
-  double right_rad;  // bearing of the last column
-};
 
 // The detections of one image (Sec. III-D: one YOLO pass per camera).
 class DetectorSim {
@@ -132,7 +129,7 @@ class DetectorSim {
     }
   }
 
-  std::vector<Detection> detect(const Camera& cam, const Pose2& camera_pose,
+  std::vector<Detection> detect(const CameraView& cam, const Pose2& camera_pose,
                                 const std::vector<Point2>& people, Rng& rng) const {
     std::vector<Detection> out;
     const Point2 eye(camera_pose.x_m, camera_pose.y_m);
@@ -169,7 +166,7 @@ class DetectorSim {
     return round_to_step(std::clamp(rng.normal(mean, model_.confidence_sigma), 0.05, 1.0), 0.001);
   }
 
-  void look_at(const Camera& cam, const Pose2& cp, const Point2& eye, const std::string& class_name,
+  void look_at(const CameraView& cam, const Pose2& cp, const Point2& eye, const std::string& class_name,
                const Rect& r, LidarProfile profile, Rng& rng, std::vector<Detection>& out) const {
     const Point2 c = r.center();
     if ((c - eye).norm() > model_.max_range_m + std::max(r.width_m(), r.height_m())) return;
@@ -315,11 +312,12 @@ SimulationSummary simulate(const SemanticMap& world_map, const SimulationConfig&
   const LogHeader header = rig.log_header(notes.str());
   on_header(header);
 
-  std::vector<Camera> cameras;
+  std::vector<CameraView> cameras;
   for (const CameraInfo& c : rig.cameras) {
     cameras.push_back({&c, std::atan2(c.cx_px, c.fx_px), std::atan2(c.cx_px - c.width_px, c.fx_px)});
   }
   const DetectorSim detector(world_map, world, rig.detector, config.world.person_radius_m);
+  const TextReaderSim text_reader(world_map.levels[config.level], world.sight_grid, rig.text_reader);
 
   SimulationSummary summary;
   summary.closed_doors = world.closed_doors.size();
@@ -423,6 +421,12 @@ SimulationSummary simulate(const SemanticMap& world_map, const SimulationConfig&
         summary.detections += rec.objects.size();
         ++summary.detection_images;
         emit_counted(rec);
+        Rng text_rng = Rng::for_stream(config.seed, kTextStream, k_cam, ci);
+        TextRecord text{t, static_cast<int>(ci), text_reader.read(cameras[ci], cp, text_rng)};
+        if (!text.reads.empty()) {
+          summary.text_reads += text.reads.size();
+          emit_counted(text);
+        }
       }
       ++k_cam;
     }

@@ -34,6 +34,7 @@ struct SimulationSummary {
   size_t scans = 0;
   size_t detection_images = 0;
   size_t detections = 0;
+  size_t text_reads = 0;  // strings read off signs (and text on none), in text records
   size_t closed_doors = 0;
   size_t world_objects = 0;
   int clutter_boxes = 0;

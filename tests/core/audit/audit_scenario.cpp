@@ -88,7 +88,8 @@ AuditScenario make_audit_scenario(const ScenarioOptions& options) {
                        log.detections.push_back(d);
                      },
                      [&](const ScanRecord&) { ++log.scans; },
-                     [&](const GroundTruthRecord& g) { log.poses.push_back(g); }, [](const OdomRecord&) {}},
+                     [&](const GroundTruthRecord& g) { log.poses.push_back(g); }, [](const OdomRecord&) {},
+                     [](const TextRecord&) {}},
           r);
     };
     (void)sim::simulate(

@@ -34,7 +34,7 @@ std::vector<LogRecord> random_records(const LogHeader& h, std::mt19937_64& gen, 
   double t = 1.7e9 + 0.123456789;
   for (int i = 0; i < n; ++i) {
     t += std::uniform_real_distribution<double>(0.0, 0.1)(gen) * (i % 3 == 0 ? 0.0 : 1.0);  // equal times too
-    switch (gen() % 4) {
+    switch (gen() % 5) {
       case 0: out.emplace_back(OdomRecord{t, {u(gen), u(gen), u(gen) / 300}}); break;
       case 1: out.emplace_back(GroundTruthRecord{t, {u(gen), u(gen), 1.0 / 3.0}}); break;
       case 2: {
@@ -44,6 +44,17 @@ std::vector<LogRecord> random_records(const LogHeader& h, std::mt19937_64& gen, 
           s.ranges_m.push_back(gen() % 5 == 0 ? std::numeric_limits<double>::quiet_NaN() : u(gen) / 7);
         }
         out.emplace_back(std::move(s));
+        break;
+      }
+      case 3: {  // text (docs/log-text-records.md): box, bearing, both or neither
+        TextRecord x{t, static_cast<int>(gen() % 2), {}};
+        for (int k = static_cast<int>(gen() % 3); k > 0; --k) {
+          TextRead read{"Room \"" + std::to_string(k) + "\"\n", 0.1 * k, std::nullopt, std::nullopt};
+          if (gen() % 2 == 0) read.bbox_px = std::array<double, 4>{u(gen), u(gen), u(gen), u(gen)};
+          if (gen() % 2 == 0) read.bearing_rad = u(gen) / 1000;
+          x.reads.push_back(std::move(read));
+        }
+        out.emplace_back(std::move(x));
         break;
       }
       default: {
@@ -99,9 +110,37 @@ TEST(LogRecordSchema, AgreesWithTheReaderOnInvalidRecords) {
   for (const std::string line : {R"({"type":"odom","t":1})", R"({"type":"odom","t":"1","pose":[0,0,0]})",
                                  R"({"type":"scan","t":1,"lidar":"front"})",
                                  R"({"type":"detections","t":1,"camera":"cam0","objects":[{"class":"door"}]})",
-                                 R"({"type":"ground_truth","t":1,"pose":[0,0]})"}) {
+                                 R"({"type":"ground_truth","t":1,"pose":[0,0]})",
+                                 R"({"type":"text","t":1,"camera":"cam0"})",
+                                 R"({"type":"text","t":1,"camera":"cam0","reads":[{"text":"Lab"}]})",
+                                 R"({"type":"text","t":1,"camera":"cam0","reads":[{"text":"Lab","confidence":1,"bbox":[1,2]}]})"}) {
     EXPECT_FALSE(schema_violations(parse_json(line, "r"), "log-record.schema.json").empty()) << line;
     EXPECT_THROW((void)parse_log_record(line, h, "r", 2), Error) << line;
+  }
+}
+
+TEST(LogTextRecord, BearingComesFromTheBoxElseFromTheField) {
+  const LogHeader h = rig();
+  const ParsedLine boxed = parse_log_record(
+      R"({"type":"text","t":2,"camera":"cam0","reads":[{"text":"Lab","confidence":0.9,"bbox":[326.68,10,326.68,20],"bearing":1}]})",
+      h, "r", 2);
+  const auto& reads = std::get<TextRecord>(*boxed.record).reads;
+  ASSERT_EQ(reads.size(), 1U);
+  EXPECT_NEAR(*reads[0].bearing(h.cameras[0]), 0.0, 1e-12);  // the box's centre column is cx
+  const ParsedLine bare = parse_log_record(
+      R"({"type":"text","t":2,"camera":"cam1","reads":[{"text":"Lab","confidence":0.9,"bearing":0.25},{"text":"x","confidence":0.1}]})",
+      h, "r", 2);
+  const auto& b = std::get<TextRecord>(*bare.record);
+  EXPECT_EQ(b.camera, 1);
+  EXPECT_DOUBLE_EQ(*b.reads[0].bearing(h.cameras[1]), 0.25);
+  EXPECT_FALSE(b.reads[1].bearing(h.cameras[1]).has_value());
+  // An unknown camera names the field, as for detections.
+  try {
+    (void)parse_log_record(R"({"type":"text","t":2,"camera":"cam9","reads":[]})", h, "run.jsonl", 5);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("run.jsonl:5"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown camera \"cam9\""), std::string::npos) << e.what();
   }
 }
 

@@ -181,7 +181,11 @@ void expect_same_log(const std::filesystem::path& original, const rosbag::BagImp
                      double bbox_tolerance_px) {
   LogReader reader(original);
   std::vector<LogRecord> want;
-  while (std::optional<LogRecord> r = reader.next()) want.push_back(std::move(*r));
+  while (std::optional<LogRecord> r = reader.next()) {
+    // Text records (docs/log-text-records.md) have no topic in these bags: the importer does
+    // not read nmcl_msgs/TextArray yet.
+    if (!std::holds_alternative<TextRecord>(*r)) want.push_back(std::move(*r));
+  }
   expect_same_header(reader.header(), imported.header);
   ASSERT_EQ(want.size(), imported.records.size());
   want = canonical(std::move(want));
