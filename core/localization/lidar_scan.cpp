@@ -6,12 +6,12 @@
 
 namespace floorcue {
 
-void append_beam_ends(const LidarInfo& lidar, const ScanRecord& scan, BeamEnds& out) {
+void append_beam_ends(const LidarInfo& lidar, const ScanRecord& scan, BeamEnds& out, bool drop_max_range) {
   const double c0 = std::cos(lidar.pose.yaw_rad);
   const double s0 = std::sin(lidar.pose.yaw_rad);
   for (size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const double r = scan.ranges_m[i];
-    if (!lidar.valid_range(r)) continue;
+    if (!lidar.valid_range(r) || (drop_max_range && r >= lidar.range_max_m)) continue;
     const double a = lidar.beam_angle_rad(static_cast<int>(i));
     const double sx = r * std::cos(a);  // in the sensor frame
     const double sy = r * std::sin(a);
@@ -19,7 +19,8 @@ void append_beam_ends(const LidarInfo& lidar, const ScanRecord& scan, BeamEnds& 
   }
 }
 
-ScanAssembler::ScanAssembler(const LogHeader& header) : lidars_(header.lidars), pending_(header.lidars.size()) {}
+ScanAssembler::ScanAssembler(const LogHeader& header, bool drop_max_range)
+    : lidars_(header.lidars), drop_max_range_(drop_max_range), pending_(header.lidars.size()) {}
 
 MergedScan ScanAssembler::take_pending() {
   MergedScan merged;
@@ -27,7 +28,7 @@ MergedScan ScanAssembler::take_pending() {
   for (size_t k = 0; k < pending_.size(); ++k) {
     if (!pending_[k]) continue;
     merged.t_s = std::max(merged.t_s, pending_[k]->t_s);
-    append_beam_ends(lidars_[k], *pending_[k], merged.ends);
+    append_beam_ends(lidars_[k], *pending_[k], merged.ends, drop_max_range_);
     pending_[k].reset();
   }
   pending_count_ = 0;

@@ -33,7 +33,10 @@ struct MergedScan {
 // not stall the filter). With one lidar, every scan is a merged scan.
 class ScanAssembler {
  public:
-  explicit ScanAssembler(const LogHeader& header);
+  // `drop_max_range`: a return at exactly range_max counts as no return too (nav2 AMCL's
+  // likelihood field skips every beam at or beyond range_max: many drivers report "nothing
+  // seen" as range_max).
+  explicit ScanAssembler(const LogHeader& header, bool drop_max_range = false);
   // Returns up to two merged scans completed by this record, oldest first.
   [[nodiscard]] std::vector<MergedScan> add(const ScanRecord& scan);
 
@@ -41,12 +44,15 @@ class ScanAssembler {
   [[nodiscard]] MergedScan take_pending();
 
   std::vector<LidarInfo> lidars_;
+  bool drop_max_range_ = false;
   std::vector<std::optional<ScanRecord>> pending_;  // per lidar
   size_t pending_count_ = 0;
 };
 
-// The end point of every valid beam of `scan`, in base.
-void append_beam_ends(const LidarInfo& lidar, const ScanRecord& scan, BeamEnds& out);
+// The end point of every valid beam of `scan`, in base; without those at range_max when
+// `drop_max_range`.
+void append_beam_ends(const LidarInfo& lidar, const ScanRecord& scan, BeamEnds& out,
+                      bool drop_max_range = false);
 
 // Drops the beams whose end point lies inside any of `cones` (dynamic objects, end of
 // Sec. III-E: a person in front of the robot is not a wall).
