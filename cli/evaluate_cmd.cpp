@@ -191,7 +191,8 @@ class ProgressCounter {
 }  // namespace
 
 void add_evaluation_flags(CLI::App& sub, EvaluationFlags& f, bool with_seed) {
-  sub.add_option("--methods", f.methods, "Comma-separated: mcl, hmcl, smcl, hsmcl (default: all four)");
+  sub.add_option("--methods", f.methods,
+                 "Comma-separated: mcl, hmcl, smcl, hsmcl, amcl (default: mcl, hmcl, smcl, hsmcl)");
   sub.add_option("--runs", f.runs, "Runs per log and method, run r with seed S + r (default 5)");
   f.particles_opt = sub.add_option("--particles", f.particles, "Particles (default: the config's, 10000)");
   if (with_seed) {

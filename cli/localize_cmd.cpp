@@ -141,7 +141,7 @@ void register_localize(CLI::App& app, Runner& run) {
   sub->add_option("-o,--output", o->output, "Estimated trajectory, TUM format (one line per filter update)")
       ->required();
   o->method_opt =
-      sub->add_option("--method", o->method, "mcl, hmcl, smcl or hsmcl (default: the config's, hsmcl)");
+      sub->add_option("--method", o->method, "mcl, hmcl, smcl, hsmcl or amcl (default: the config's, hsmcl)");
   o->particles_opt = sub->add_option("--particles", o->particles, "Number of particles (default 10000)");
   o->seed_opt = sub->add_option("--seed", o->seed, "Random seed (default 1): same seed, same output");
   o->threads_opt =

@@ -108,6 +108,8 @@ Rgb method_color(Method method) {
       return {44, 160, 44};  // green
     case Method::kHsmcl:
       return {214, 39, 40};  // red
+    case Method::kAmcl:
+      return {148, 103, 189};  // purple
   }
   return {127, 127, 127};
 }

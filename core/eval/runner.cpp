@@ -169,7 +169,7 @@ std::vector<Method> methods_from_list(const std::string& list) {
     if (std::find(out.begin(), out.end(), m) != out.end()) throw Error("method " + name + " is listed twice");
     out.push_back(m);
   }
-  if (out.empty()) throw Error("no method given (mcl, hmcl, smcl, hsmcl)");
+  if (out.empty()) throw Error("no method given (mcl, hmcl, smcl, hsmcl, amcl)");
   return out;
 }
 

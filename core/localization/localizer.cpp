@@ -5,6 +5,7 @@
 
 #include "core/common/error.hpp"
 #include "core/common/overloaded.hpp"
+#include "core/localization/cluster_estimate.hpp"
 #include "core/localization/resampling.hpp"
 
 namespace floorcue {
@@ -15,7 +16,9 @@ constexpr uint64_t kMainStream = 1;
 constexpr uint64_t kMotionStream = 2;
 constexpr uint64_t kKldStream = 3;
 
-MotionModel make_motion_model(const MotionSection& m) {
+MotionModel make_motion_model(const LocalizerConfig& c) {
+  if (c.method == Method::kAmcl) return MotionModel(OmniMotionModel(c.amcl.motion));  // nav2's, no floor
+  const MotionSection& m = c.motion;
   // The section's floor replaces the model's own.
   const auto with_floor = [&](auto config) {
     config.floor = m.floor;
@@ -30,6 +33,14 @@ MotionModel make_motion_model(const MotionSection& m) {
       break;
   }
   return MotionModel(OmniMotionModel(with_floor(m.omni)));
+}
+
+// nav2 takes range_max from each scan; floorcue merges the rig's lidars into one scan, so the
+// largest of theirs.
+double rig_range_max_m(const LogHeader& header) {
+  double r = 0.0;
+  for (const LidarInfo& l : header.lidars) r = std::max(r, l.range_max_m);
+  return r > 0.0 ? r : 1.0;  // no lidar: no scan will ever weigh the particles
 }
 
 const Level& level_at(const SemanticMap& map, size_t index) {
@@ -49,18 +60,23 @@ Localizer::Localizer(const SemanticMap& map, size_t level_index, const LogHeader
     : level_(level_at(map, level_index)),
       grid_(level_.floor_plan.grid),
       config_(std::move(config)),
-      motion_(make_motion_model(config_.motion)),
+      motion_(make_motion_model(config_)),
       // The beam-end model measures distances to the walls and to the outlines of the level's
       // LiDAR obstacle objects (Sec. III-C; the paper's code paints its storage objects).
       beam_end_(lidar_obstacle_grid(map, level_, config_.lidar.obstacle_margin_m), config_.lidar.beam_end),
       interpreter_(map.classes, header, config_.semantic.detections),
-      assembler_(header),
+      assembler_(header, config_.method == Method::kAmcl),
       free_cells_(CellSampler::free_cells(grid_)),
       rooms_(rooms),
       pool_(std::make_unique<ParallelBlocks>(std::max(1, config_.threads))),
-      rng_(Rng::for_stream(config_.seed, kMainStream)) {
+      rng_(Rng::for_stream(config_.seed, kMainStream)),
+      amcl_recovery_(config_.amcl.recovery_alpha_slow, config_.amcl.recovery_alpha_fast) {
   if (config_.particles == 0) throw Error("the filter needs at least one particle");
   if (free_cells_.empty()) throw Error("the floor plan of level \"" + level_.id + "\" has no free cell");
+  if (config_.method == Method::kAmcl) {
+    likelihood_field_.emplace(lidar_obstacle_grid(map, level_, config_.lidar.obstacle_margin_m),
+                              config_.amcl.laser, rig_range_max_m(header));
+  }
   if (uses_semantics(config_.method)) {
     if (visibility == nullptr)
       throw Error(std::string("method ") + to_string(config_.method) + " needs a visibility map");
@@ -94,7 +110,7 @@ Localizer::Localizer(const SemanticMap& map, size_t level_index, const LogHeader
     initialized_ = true;
     stats_.initialization = "global";
   }
-  if (initialized_) estimate_ = estimate_pose(particles_, config_.estimate, pool_.get());
+  if (initialized_) estimate_ = current_estimate();
 }
 
 Localizer::~Localizer() = default;
@@ -108,10 +124,11 @@ void Localizer::for_each_block(const Reweight& fn) {
 // resample -> estimate. Weights accumulate between resamplings: they are multiplied by the
 // observation likelihood and normalised, never overwritten (the reference overwrote them).
 void Localizer::correct(double t_s, UpdateKind kind, const Reweight& reweight) {
+  const bool amcl = config_.method == Method::kAmcl;
   apply_pending_motion();  // propagate: the particles reach the latest odometry
   for_each_block([&](size_t begin, size_t end) {
     reweight(begin, end);
-    if (!config_.free_space_only) return;
+    if (!config_.free_space_only || amcl) return;
     for (size_t i = begin; i < end; ++i) {  // p(x | m) = 0 outside the free space
       const Eigen::Vector2i c = grid_.world_to_cell({particles_.x_m[i], particles_.y_m[i]});
       if (!grid_.is_free(c.x(), c.y())) particles_.weight[i] = 0.0;
@@ -122,14 +139,17 @@ void Localizer::correct(double t_s, UpdateKind kind, const Reweight& reweight) {
   if (!(mean_likelihood > 0.0) || !std::isfinite(mean_likelihood)) {
     init_from_sampler(particles_, config_.particles, free_cells_, rng_);  // lost everything: start over
     ++stats_.reinitializations;
+  } else if (amcl) {
+    // nav2's w_avg: the mean of the weights after the observation, before normalisation.
+    amcl_recovery_.update(mean_likelihood / static_cast<double>(particles_.size()));
   } else if (kind == UpdateKind::kLidar) {
     update_recovery(mean_likelihood);
   }
   // The estimate is the weighted posterior's, taken before resampling: resampling adds no
   // information, and the particles it injects uniformly (recovery) would drag a mean across
   // the map before any observation has weighed them.
-  estimate_ = estimate_pose(particles_, config_.estimate, pool_.get());
-  const bool resampled = resample_if_needed();
+  estimate_ = current_estimate();
+  const bool resampled = amcl ? resample_amcl() : resample_if_needed();
   stats_.particles_min = stats_.particles_min == 0 ? particles_.size() : std::min(stats_.particles_min, particles_.size());
   stats_.particles_max = std::max(stats_.particles_max, particles_.size());
   stats_.particles_sum += particles_.size();
@@ -202,6 +222,28 @@ bool Localizer::resample_if_needed() {
   return true;
 }
 
+// nav2 resamples at every resample_interval-th filter update, whatever the effective sample size,
+// to between min_particles and max_particles (the run's count) by its KLD-sampling.
+bool Localizer::resample_amcl() {
+  const auto interval = static_cast<uint64_t>(std::max(1, config_.amcl.resample_interval));
+  if (++amcl_filter_updates_ % interval != 0) return false;
+  const AmclResampleLimits limits{std::min(config_.amcl.min_particles, config_.particles), config_.particles,
+                                  config_.amcl.pf_err, config_.amcl.pf_z};
+  const size_t injected =
+      amcl_resample(particles_, limits, amcl_recovery_.injection_probability(), free_cells_, rng_, scratch_);
+  std::swap(particles_, scratch_);
+  amcl_recovery_.after_resampling();
+  ++stats_.resamplings;
+  stats_.injected_particles += injected;
+  return true;
+}
+
+PoseEstimate Localizer::current_estimate() const {
+  if (config_.method == Method::kAmcl)
+    return estimate_pose_of_heaviest_cluster(particles_, config_.estimate, pool_.get());
+  return estimate_pose(particles_, config_.estimate, pool_.get());
+}
+
 void Localizer::process(const LogRecord& record) {
   const double t_s = record_time_s(record);
   if (pending_frame_ && t_s != pending_frame_->t_s) flush_frame();
@@ -237,7 +279,8 @@ void Localizer::handle_odometry(const OdomRecord& odom) {
   last_odom_ = odom.pose;
   if (!initialized_) return;
   chunk_ = compose(chunk_, increment);
-  if (config_.update.moved_enough(chunk_)) draw_motion_noise();
+  // amcl draws its noise once per filter update instead (handle_amcl_scan).
+  if (config_.method != Method::kAmcl && config_.update.moved_enough(chunk_)) draw_motion_noise();
 }
 
 void Localizer::apply_pending_motion() {
@@ -266,6 +309,10 @@ void Localizer::draw_motion_noise() {
 void Localizer::handle_scan(const MergedScan& scan) {
   ++stats_.merged_scans;
   if (!initialized_) return;
+  if (config_.method == Method::kAmcl) {
+    handle_amcl_scan(scan);
+    return;
+  }
   const Pose2 odom_now = last_odom_.value_or(Pose2{});
   if (had_lidar_update_ && !config_.update.moved_enough(between(odom_at_last_lidar_, odom_now))) return;
   had_lidar_update_ = true;
@@ -283,6 +330,22 @@ void Localizer::handle_scan(const MergedScan& scan) {
   if (ends.size() == 0) return;
   correct(scan.t_s, UpdateKind::kLidar,
           [&](size_t begin, size_t end) { beam_end_.reweight(particles_, begin, end, ends); });
+}
+
+// nav2's laserReceived: the first scan weighs the particles where they are; a later one only once
+// the odometry moved update_min_d or turned update_min_a since the last filter update, and then
+// the motion model first moves the particles by all of that odometry, with one noise draw
+// (odometryUpdate).
+void Localizer::handle_amcl_scan(const MergedScan& scan) {
+  const Pose2 odom_now = last_odom_.value_or(Pose2{});
+  if (had_lidar_update_ && !config_.amcl.moved_enough(odom_at_last_lidar_, odom_now)) return;
+  had_lidar_update_ = true;
+  odom_at_last_lidar_ = odom_now;
+  const BeamEnds ends = subsample_beams(scan.ends, config_.amcl.max_beams);
+  if (ends.size() == 0) return;
+  draw_motion_noise();
+  correct(scan.t_s, UpdateKind::kLidar,
+          [&](size_t begin, size_t end) { likelihood_field_->reweight(particles_, begin, end, ends); });
 }
 
 void Localizer::flush_frame() {

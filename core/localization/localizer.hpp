@@ -10,6 +10,7 @@
 #include "core/localization/bearing_masks.hpp"
 #include "core/localization/detection_frame.hpp"
 #include "core/localization/lidar_scan.hpp"
+#include "core/localization/likelihood_field_model.hpp"
 #include "core/localization/localizer_config.hpp"
 #include "core/localization/motion_model.hpp"
 #include "core/localization/parallel_blocks.hpp"
@@ -65,6 +66,8 @@ struct LocalizerStats {
 // always used). Detection records sharing a timestamp form one semantic observation, used
 // on every frame. Ground-truth records are never read.
 //
+// Method amcl runs nav2 AMCL's steps instead (AmclConfig, docs/localizer.md "AMCL").
+//
 // Same inputs and seed, same output, whatever config.threads.
 class Localizer {
  public:
@@ -96,10 +99,13 @@ class Localizer {
   void correct(double t_s, UpdateKind kind, const Reweight& reweight);
   void handle_odometry(const OdomRecord& odom);
   void handle_scan(const MergedScan& scan);
+  void handle_amcl_scan(const MergedScan& scan);
   void flush_frame();
   void apply_pending_motion();
   void draw_motion_noise();
   bool resample_if_needed();
+  bool resample_amcl();
+  [[nodiscard]] PoseEstimate current_estimate() const;
   [[nodiscard]] double injection_fraction() const;
   void update_recovery(double mean_likelihood);
   void maybe_initialize(double t_s);
@@ -111,6 +117,7 @@ class Localizer {
   LocalizerConfig config_;
   MotionModel motion_;
   BeamEndModel beam_end_;
+  std::optional<LikelihoodFieldModel> likelihood_field_;  // amcl
   std::optional<SemanticModel> semantic_;
   DetectionInterpreter interpreter_;
   ScanAssembler assembler_;
@@ -147,6 +154,8 @@ class Localizer {
 
   double w_slow_ = 0.0;
   double w_fast_ = 0.0;
+  AmclRecovery amcl_recovery_;
+  uint64_t amcl_filter_updates_ = 0;
 };
 
 }  // namespace floorcue

@@ -90,6 +90,49 @@ void read_recovery(const Json& r, RecoverySection& out) {
   read_if_present(r, "max_fraction", out.max_fraction);
 }
 
+// The amcl section's keys are nav2's parameter names, so that a nav2 configuration reads across.
+void read_amcl(const Json& a, AmclConfig& out) {
+  read_if_present(a, "min_particles", out.min_particles);
+  read_if_present(a, "pf_err", out.pf_err);
+  read_if_present(a, "pf_z", out.pf_z);
+  read_if_present(a, "update_min_d", out.update_min_d_m);
+  read_if_present(a, "update_min_a", out.update_min_a_rad);
+  read_if_present(a, "resample_interval", out.resample_interval);
+  read_if_present(a, "recovery_alpha_slow", out.recovery_alpha_slow);
+  read_if_present(a, "recovery_alpha_fast", out.recovery_alpha_fast);
+  read_if_present(a, "alpha1", out.motion.alpha1);
+  read_if_present(a, "alpha2", out.motion.alpha2);
+  read_if_present(a, "alpha3", out.motion.alpha3);
+  read_if_present(a, "alpha4", out.motion.alpha4);
+  read_if_present(a, "alpha5", out.motion.alpha5);
+  read_if_present(a, "max_beams", out.max_beams);
+  read_if_present(a, "z_hit", out.laser.z_hit);
+  read_if_present(a, "z_rand", out.laser.z_rand);
+  read_if_present(a, "sigma_hit", out.laser.sigma_hit_m);
+  read_if_present(a, "laser_likelihood_max_dist", out.laser.max_dist_m);
+}
+
+Json amcl_json(const AmclConfig& a) {
+  return {{"min_particles", a.min_particles},
+          {"pf_err", a.pf_err},
+          {"pf_z", a.pf_z},
+          {"update_min_d", a.update_min_d_m},
+          {"update_min_a", a.update_min_a_rad},
+          {"resample_interval", a.resample_interval},
+          {"recovery_alpha_slow", a.recovery_alpha_slow},
+          {"recovery_alpha_fast", a.recovery_alpha_fast},
+          {"alpha1", a.motion.alpha1},
+          {"alpha2", a.motion.alpha2},
+          {"alpha3", a.motion.alpha3},
+          {"alpha4", a.motion.alpha4},
+          {"alpha5", a.motion.alpha5},
+          {"max_beams", a.max_beams},
+          {"z_hit", a.laser.z_hit},
+          {"z_rand", a.laser.z_rand},
+          {"sigma_hit", a.laser.sigma_hit_m},
+          {"laser_likelihood_max_dist", a.laser.max_dist_m}};
+}
+
 Json triple(double a, double b, double c) { return Json::array({a, b, c}); }
 
 Json motion_json(const MotionSection& m) {
@@ -139,15 +182,17 @@ const char* to_string(Method method) {
       return "smcl";
     case Method::kHsmcl:
       return "hsmcl";
+    case Method::kAmcl:
+      return "amcl";
   }
   return "?";
 }
 
 Method method_from_string(const std::string& name) {
-  for (Method m : {Method::kMcl, Method::kHmcl, Method::kSmcl, Method::kHsmcl}) {
+  for (Method m : {Method::kMcl, Method::kHmcl, Method::kSmcl, Method::kHsmcl, Method::kAmcl}) {
     if (name == to_string(m)) return m;
   }
-  throw Error("unknown method \"" + name + "\" (expected mcl, hmcl, smcl or hsmcl)");
+  throw Error("unknown method \"" + name + "\" (expected mcl, hmcl, smcl, hsmcl or amcl)");
 }
 
 LocalizerConfig parse_localizer_config(std::string_view text, const std::string& file) {
@@ -185,6 +230,7 @@ LocalizerConfig parse_localizer_config(std::string_view text, const std::string&
   read_if_present(rooms, "uniform_fraction", c.rooms.uniform_fraction);
   read_if_present(section(j, "estimate"), "converged_xy_std_m", c.estimate.converged_xy_std_m);
   read_if_present(section(j, "estimate"), "converged_yaw_std_rad", c.estimate.converged_yaw_std_rad);
+  read_amcl(section(j, "amcl"), c.amcl);
   read_if_present(j, "free_space_only", c.free_space_only);
   if (const auto it = j.find("initial_pose"); it != j.end()) {
     const Json& p = (*it)["pose"];
@@ -251,6 +297,7 @@ Json to_json(const LocalizerConfig& c) {
                 {"uniform_fraction", c.rooms.uniform_fraction}};
   j["estimate"] = {{"converged_xy_std_m", c.estimate.converged_xy_std_m},
                    {"converged_yaw_std_rad", c.estimate.converged_yaw_std_rad}};
+  j["amcl"] = amcl_json(c.amcl);
   j["free_space_only"] = c.free_space_only;
   if (c.initial_pose) {
     const auto& p = *c.initial_pose;

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/localization/amcl.hpp"
 #include "core/localization/beam_end_model.hpp"
 #include "core/localization/detection_frame.hpp"
 #include "core/localization/motion_model.hpp"
@@ -25,6 +26,7 @@ enum class Method {
   kHmcl,   // + room-category initialisation (Sec. III-F)
   kSmcl,   // + semantic visibility model (Sec. III-D) and dynamic-object beam masking
   kHsmcl,  // both
+  kAmcl,   // nav2 AMCL with its defaults, LiDAR only: the baseline (Table III; AmclConfig)
 };
 [[nodiscard]] const char* to_string(Method method);
 [[nodiscard]] Method method_from_string(const std::string& name);  // Error for unknown names
@@ -134,7 +136,11 @@ struct LocalizerConfig {
   RecoverySection recovery;
   RoomsSection rooms;
   EstimateConfig estimate;
-  // Particles outside the free space of the floor plan get weight 0 at every correction.
+  // Method amcl only, which ignores motion, update, resampling, recovery and lidar (but for
+  // lidar.obstacle_margin_m: it sees the same LiDAR obstacle objects as mcl).
+  AmclConfig amcl;
+  // Particles outside the free space of the floor plan get weight 0 at every correction
+  // (not for amcl: nav2 has no such step).
   bool free_space_only = true;
   std::optional<InitialPose> initial_pose;  // tracking; none = global localization
 };

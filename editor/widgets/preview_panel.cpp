@@ -27,7 +27,7 @@ namespace floorcue::editor {
 
 namespace {
 
-const char* const kMethods[] = {"mcl", "hmcl", "smcl", "hsmcl"};
+const char* const kMethods[] = {"mcl", "hmcl", "smcl", "hsmcl", "amcl"};
 
 QString optional_number(const std::optional<double>& v, double scale, int decimals) {
   return v ? QString::number(*v * scale, 'f', decimals) : QStringLiteral("\u2013");

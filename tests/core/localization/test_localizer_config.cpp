@@ -116,7 +116,54 @@ TEST(LocalizerConfig, TyposAndBadValuesNameTheLineAndPointer) {
     EXPECT_NE(std::string(e.what()).find("/lidar"), std::string::npos) << e.what();
   }
   EXPECT_THROW((void)parse_localizer_config(R"({"particles": 0})", "c.json"), Error);
-  EXPECT_THROW((void)parse_localizer_config(R"({"method": "amcl"})", "c.json"), Error);
+  EXPECT_THROW((void)parse_localizer_config(R"({"method": "ekf"})", "c.json"), Error);
+}
+
+TEST(LocalizerConfig, TheAmclSectionHoldsNav2sParametersWithNav2sDefaults) {
+  const LocalizerConfig d = parse_localizer_config(R"({"method": "amcl"})", "c.json");
+  EXPECT_EQ(d.method, Method::kAmcl);
+  EXPECT_EQ(d.amcl.min_particles, 500U);
+  EXPECT_DOUBLE_EQ(d.amcl.pf_err, 0.05);
+  EXPECT_DOUBLE_EQ(d.amcl.pf_z, 0.99);
+  EXPECT_DOUBLE_EQ(d.amcl.update_min_d_m, 0.25);
+  EXPECT_DOUBLE_EQ(d.amcl.update_min_a_rad, 0.2);
+  EXPECT_EQ(d.amcl.resample_interval, 1);
+  EXPECT_DOUBLE_EQ(d.amcl.recovery_alpha_slow, 0.0);
+  EXPECT_DOUBLE_EQ(d.amcl.recovery_alpha_fast, 0.0);
+  for (double a : {d.amcl.motion.alpha1, d.amcl.motion.alpha2, d.amcl.motion.alpha3, d.amcl.motion.alpha4,
+                   d.amcl.motion.alpha5}) {
+    EXPECT_DOUBLE_EQ(a, 0.2);
+  }
+  EXPECT_DOUBLE_EQ(d.amcl.motion.floor.translation_m, 0.0);
+  EXPECT_EQ(d.amcl.max_beams, 60U);
+  EXPECT_DOUBLE_EQ(d.amcl.laser.z_hit, 0.5);
+  EXPECT_DOUBLE_EQ(d.amcl.laser.z_rand, 0.5);
+  EXPECT_DOUBLE_EQ(d.amcl.laser.sigma_hit_m, 0.2);
+  EXPECT_DOUBLE_EQ(d.amcl.laser.max_dist_m, 2.0);
+  // Table VI's AMCL tracking: adaptive 1,500 to 5,000 particles.
+  const LocalizerConfig t = parse_localizer_config(
+      R"({"method": "amcl", "particles": 5000, "amcl": {"min_particles": 1500, "recovery_alpha_slow": 0.001,
+          "recovery_alpha_fast": 0.1, "alpha5": 0.1, "sigma_hit": 0.1, "update_min_d": 0.2}})",
+      "c.json");
+  EXPECT_EQ(t.amcl.min_particles, 1500U);
+  EXPECT_DOUBLE_EQ(t.amcl.recovery_alpha_fast, 0.1);
+  EXPECT_DOUBLE_EQ(t.amcl.motion.alpha5, 0.1);
+  EXPECT_DOUBLE_EQ(t.amcl.laser.sigma_hit_m, 0.1);
+  EXPECT_DOUBLE_EQ(t.amcl.update_min_d_m, 0.2);
+  const LocalizerConfig back = parse_localizer_config(to_json(t).dump(), "back.json");
+  EXPECT_EQ(to_json(back), to_json(t));
+  EXPECT_EQ(back.amcl.min_particles, 1500U);
+  // A typo or a bad value: the line and the JSON pointer.
+  for (const char* text : {"{\n  \"amcl\": {\n    \"min_particle\": 1500\n  }\n}",
+                           "{\n  \"amcl\": {\n    \"min_particles\": 0\n  }\n}"}) {
+    try {
+      (void)parse_localizer_config(text, "c.json");
+      FAIL() << text;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("c.json:"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("/amcl"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace
