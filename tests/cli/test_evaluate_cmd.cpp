@@ -85,10 +85,10 @@ TEST(EvaluateCmd, BadInputIsAClearErrorWithExitTwo) {
                    " --methods mcl -o " + shell_quote(tmp / "rep"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no ground-truth records"), std::string::npos) << r.err;
-  r = run_floorcue("evaluate " + shell_quote(map) + " " + shell_quote(log) + " --methods mcl,amcl -o " +
+  r = run_floorcue("evaluate " + shell_quote(map) + " " + shell_quote(log) + " --methods mcl,ekf -o " +
                    shell_quote(tmp / "rep"));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("amcl"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("ekf"), std::string::npos) << r.err;
   r = run_floorcue("evaluate " + shell_quote(map) + " " + shell_quote(log) + " --methods mcl");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("-o REPORT_DIR"), std::string::npos) << r.err;

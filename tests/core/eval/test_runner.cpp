@@ -115,7 +115,7 @@ TEST(WriteEvaluationReport, WritesValidJsonMarkdownAndDecodablePlots) {
   }
   // An invalid document is refused by the schema (the test can fail).
   auto bad = doc;
-  bad["runs"][0]["method"] = "amcl";
+  bad["runs"][0]["method"] = "ekf";
   EXPECT_FALSE(schema_violations(bad, "eval-report.schema.json").empty());
 }
 
@@ -140,7 +140,8 @@ TEST(RunEvaluation, LogWithoutGroundTruthIsAnError) {
 
 TEST(MethodsFromList, ParsesNamesAndRejectsUnknownOrRepeated) {
   EXPECT_EQ(methods_from_list("mcl,hsmcl"), (std::vector<Method>{Method::kMcl, Method::kHsmcl}));
-  EXPECT_THROW((void)methods_from_list("mcl,amcl"), Error);
+  EXPECT_EQ(methods_from_list("amcl,mcl"), (std::vector<Method>{Method::kAmcl, Method::kMcl}));
+  EXPECT_THROW((void)methods_from_list("mcl,ekf"), Error);
   EXPECT_THROW((void)methods_from_list("mcl,mcl"), Error);
   EXPECT_THROW((void)methods_from_list(""), Error);
 }
