@@ -10,7 +10,7 @@ namespace floorcue {
 namespace {
 
 // Union-find over the occupied bins, smaller index as the root (deterministic labels).
-size_t find_root(std::vector<size_t>& parent, size_t i) {
+size_t cluster_root(std::vector<size_t>& parent, size_t i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
   return i;
 }
@@ -49,8 +49,8 @@ PoseEstimate estimate_pose_of_heaviest_cluster(const ParticleSet& particles, con
                            (bins[b].yaw + dyaw + kPoseBinYawCount) % kPoseBinYawCount};
           const size_t j = index_of(nb);
           if (j == bins.size()) continue;
-          const size_t ra = find_root(parent, b);
-          const size_t rb = find_root(parent, j);
+          const size_t ra = cluster_root(parent, b);
+          const size_t rb = cluster_root(parent, j);
           if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
         }
       }
@@ -60,7 +60,7 @@ PoseEstimate estimate_pose_of_heaviest_cluster(const ParticleSet& particles, con
   std::vector<size_t> cluster(n);
   std::vector<double> weight(bins.size(), 0.0);
   for (size_t i = 0; i < n; ++i) {
-    cluster[i] = find_root(parent, index_of(of[i]));
+    cluster[i] = cluster_root(parent, index_of(of[i]));
     weight[cluster[i]] += particles.weight[i];
   }
   const auto heaviest = static_cast<size_t>(std::max_element(weight.begin(), weight.end()) - weight.begin());

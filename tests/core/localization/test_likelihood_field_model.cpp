@@ -11,7 +11,7 @@ namespace floorcue {
 namespace {
 
 // 4 m x 2 m at 0.1 m, all free but the column of cells x in [1.0, 1.1) (cell centres x = 1.05).
-OccupancyGrid wall_grid() {
+OccupancyGrid likelihood_test_grid() {
   OccupancyGrid g(40, 20, 0.1, {0.0, 0.0}, 0);
   for (int row = 0; row < 20; ++row) g.set_value(10, row, 100);
   return g;
@@ -26,7 +26,7 @@ TEST(LikelihoodFieldModel, ScanWeightIsOnePlusTheSumOfCubedBeamProbabilities) {
   //   (3.0, 0): (3.55, 1.05), d = 2.5 m, truncated to 2:   pz = 0.5 exp(-50) + 0.05 = 0.05
   //   (9.0, 0): (9.55, 1.05), off the map: max_dist:       pz = 0.05
   // p = 1 + 0.55^3 + 0.212326^3 + 2 * 0.05^3 = 1 + 0.166375 + 0.0095721 + 0.00025 = 1.1761971.
-  const LikelihoodFieldModel model(wall_grid(), LikelihoodFieldConfig{}, 10.0);
+  const LikelihoodFieldModel model(likelihood_test_grid(), LikelihoodFieldConfig{}, 10.0);
   BeamEnds ends;
   for (double x : {0.5, 0.2, 3.0, 9.0}) ends.push_back(x, 0.0);
   const Pose2 pose{0.55, 1.05, 0.0};
@@ -52,7 +52,7 @@ TEST(LikelihoodFieldModel, ScanWeightIsOnePlusTheSumOfCubedBeamProbabilities) {
 }
 
 TEST(LikelihoodFieldModel, AnEmptyScanWeighsOne) {
-  const LikelihoodFieldModel model(wall_grid(), LikelihoodFieldConfig{}, 10.0);
+  const LikelihoodFieldModel model(likelihood_test_grid(), LikelihoodFieldConfig{}, 10.0);
   EXPECT_DOUBLE_EQ(model.likelihood({0.55, 1.05, 0.0}, BeamEnds{}), 1.0);
 }
 
