@@ -26,8 +26,9 @@ struct AmclConfig {
   double recovery_alpha_slow = 0.0;  // recovery_alpha_slow: 0 = no random injection
   double recovery_alpha_fast = 0.0;  // recovery_alpha_fast
   // alpha1..alpha5, nav2's 0.2 each, no noise floor. nav2's default robot_model_type is
-  // "differential"; floorcue uses nav2's "omnidirectional" model because the paper's robot (a
-  // KUKA YouBot) is holonomic and its logs strafe, which a differential model cannot follow.
+  // "differential"; floorcue uses nav2's "omnidirectional" model because the paper's robot is an
+  // omnidirectional KUKA YouBot (Fig. 2), whose motion Sec. III-A models as holonomic: a
+  // differential model has no sideways motion to follow.
   OmniMotionConfig motion{0.2, 0.2, 0.2, 0.2, 0.2, {}};
   size_t max_beams = 60;        // max_beams
   LikelihoodFieldConfig laser;  // z_hit, z_rand, sigma_hit, laser_likelihood_max_dist
