@@ -110,6 +110,8 @@ Rgb method_color(Method method) {
       return {214, 39, 40};  // red
     case Method::kTmcl:
       return {148, 103, 189};  // purple
+    case Method::kAmcl:
+      return {140, 86, 75};  // brown
   }
   return {127, 127, 127};
 }

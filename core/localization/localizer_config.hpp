@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/localization/amcl.hpp"
 #include "core/localization/beam_end_model.hpp"
 #include "core/localization/detection_frame.hpp"
 #include "core/localization/motion_model.hpp"
@@ -27,6 +28,7 @@ enum class Method {
   kSmcl,   // + semantic visibility model (Sec. III-D) and dynamic-object beam masking
   kHsmcl,  // both
   kTmcl,   // MCL + text signs re-seed particles (TMCL, Zimmerman et al. IROS 2022, as the paper's code)
+  kAmcl,   // nav2 AMCL with its defaults, LiDAR only: the baseline (Table III; AmclConfig)
 };
 [[nodiscard]] const char* to_string(Method method);
 [[nodiscard]] Method method_from_string(const std::string& name);  // Error for unknown names
@@ -138,7 +140,11 @@ struct LocalizerConfig {
   RoomsSection rooms;
   TextConfig text;  // text records: tmcl re-seeds, smcl / hsmcl weigh (text_model.hpp)
   EstimateConfig estimate;
-  // Particles outside the free space of the floor plan get weight 0 at every correction.
+  // Method amcl only, which ignores motion, update, resampling, recovery and lidar (but for
+  // lidar.obstacle_margin_m: it sees the same LiDAR obstacle objects as mcl).
+  AmclConfig amcl;
+  // Particles outside the free space of the floor plan get weight 0 at every correction
+  // (not for amcl: nav2 has no such step).
   bool free_space_only = true;
   std::optional<InitialPose> initial_pose;  // tracking; none = global localization
 };
