@@ -1,7 +1,6 @@
 #include "cli/map_input.hpp"
 
 #include <filesystem>
-
 #include <iostream>
 
 #include "core/common/error.hpp"
@@ -75,6 +74,19 @@ size_t level_index(const SemanticMap& map, const std::string& level) {
     if (map.levels[i].id == level) return i;
   }
   throw Error("the map has no level \"" + level + "\"");
+}
+
+void write_edited_map(SemanticMap& map, const std::string& out, bool in_place) {
+  if (in_place) {
+    save_semantic_map(map, map.path);
+    std::cout << map.path.string() << ": rewritten\n";
+  } else if (!out.empty()) {
+    rebase_floor_plan_images(map, out);
+    save_semantic_map(map, out);
+    std::cout << out << ": written\n";
+  } else {
+    std::cout << "(nothing written: use -o OUT.floorcue.json or --in-place)\n";
+  }
 }
 
 void rebase_floor_plan_images(SemanticMap& map, const std::filesystem::path& out_file) {

@@ -36,6 +36,11 @@ void refuse_to_overwrite_floor_plans(const std::filesystem::path& out, const Sem
 // to `out_file`, in another folder perhaps.
 void rebase_floor_plan_images(SemanticMap& map, const std::filesystem::path& out_file);
 
+// What a command that edits a map does with the result: rewrites the map itself (`in_place`,
+// native maps only), writes it to `out` (floor plan references rebased), or, with neither,
+// says that nothing was written. Prints which, to stdout.
+void write_edited_map(SemanticMap& map, const std::string& out, bool in_place);
+
 // The index of the level with id `level` (--level); "" = the first. Error when absent.
 [[nodiscard]] size_t level_index(const SemanticMap& map, const std::string& level);
 

@@ -52,16 +52,7 @@ int run_rooms_segment(const RoomsSegmentOptions& o) {
   (void)resegment_rooms(map, o.config, &warnings);
   print_segmentation_warnings(warnings, map, o.map, std::cerr);
   print_summary(map, old_counts, std::cout);
-  if (o.in_place) {
-    save_semantic_map(map, map.path);
-    std::cout << map.path.string() << ": rewritten\n";
-  } else if (!o.out.empty()) {
-    rebase_floor_plan_images(map, o.out);
-    save_semantic_map(map, o.out);
-    std::cout << o.out << ": written\n";
-  } else {
-    std::cout << "(nothing written: use -o OUT.floorcue.json or --in-place)\n";
-  }
+  write_edited_map(map, o.out, o.in_place);
   return kExitOk;
 }
 

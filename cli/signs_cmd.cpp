@@ -49,16 +49,7 @@ int run_signs_place(const SignsPlaceOptions& o) {
     placed += p.placed.size();
   }
   std::cout << placed << " sign" << (placed == 1 ? "" : "s") << " placed\n";
-  if (o.in_place) {
-    save_semantic_map(map, map.path);
-    std::cout << map.path.string() << ": rewritten\n";
-  } else if (!o.out.empty()) {
-    rebase_floor_plan_images(map, o.out);
-    save_semantic_map(map, o.out);
-    std::cout << o.out << ": written\n";
-  } else {
-    std::cout << "(nothing written: use -o OUT.floorcue.json or --in-place)\n";
-  }
+  write_edited_map(map, o.out, o.in_place);
   return kExitOk;
 }
 

@@ -88,9 +88,9 @@ void draw_axes(Canvas& canvas, const Chart& c, const std::string& x_label, const
   canvas.text_px({4.0, area.y - 8.0}, y_label, yl);
 }
 
-void draw_title(Canvas& canvas, const std::string& title) {
-  canvas.text_px({8.0, 8.0}, title, {.font_scale = 0.55, .thickness_px = 1});
-}
+constexpr TextStyle kTitleStyle{.font_scale = 0.55, .thickness_px = 1};
+
+void draw_title(Canvas& canvas, const std::string& title) { canvas.text_px({8.0, 8.0}, title, kTitleStyle); }
 
 LegendEntry line_entry(const std::string& label, const Rgb& color) {
   return {label, with_alpha(color), color, SwatchKind::kLine};
@@ -188,13 +188,16 @@ cv::Mat plot_errors(const EvaluationResult& result, size_t log) {
 }
 
 cv::Mat plot_success(const EvaluationResult& result) {
+  const std::string title = "Success rate per method (all logs and runs)";
+  const Margins margins{56, 48, 24, 40};
   const int bar_px = 60;
-  const int gap_px = 30;
-  const int n = static_cast<int>(result.methods.size());
-  const Chart c{
-      0.0, static_cast<double>(n * (bar_px + gap_px) + gap_px), 0.0, 100.0, n * (bar_px + gap_px) + gap_px,
-      240};
-  Canvas canvas = chart_canvas(c, {56, 48, 24, 40});
+  const int n = std::max(1, static_cast<int>(result.methods.size()));
+  // Wide enough for the title (it starts 8 px from the image's left edge), bars spread evenly.
+  const int width = std::max(n * (bar_px + 30) + 30,
+                             8 + Canvas::text_size(title, kTitleStyle).width + 8 - margins.left_px - margins.right_px);
+  const double gap_px = static_cast<double>(width - n * bar_px) / (n + 1);
+  const Chart c{0.0, static_cast<double>(width), 0.0, 100.0, width, 240};
+  Canvas canvas = chart_canvas(c, margins);
   draw_axes(canvas, c, "", "success rate (%)", false);
   const TextStyle value{.font_scale = 0.45, .h_align = HAlign::kCenter, .v_align = VAlign::kBaseline};
   const TextStyle name{.font_scale = 0.45, .h_align = HAlign::kCenter, .v_align = VAlign::kTop};
@@ -209,7 +212,7 @@ cv::Mat plot_success(const EvaluationResult& result) {
     canvas.text(c.at(x + bar_px / 2.0, pct) + Point2(0, 6), buf, value);
     canvas.text(c.at(x + bar_px / 2.0, 0) - Point2(0, 8), to_string(m), name);
   }
-  draw_title(canvas, "Success rate per method (all logs and runs)");
+  draw_title(canvas, title);
   return canvas.image().clone();
 }
 

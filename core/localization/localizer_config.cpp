@@ -235,6 +235,7 @@ LocalizerConfig parse_localizer_config(std::string_view text, const std::string&
   read_if_present(text_section, "injection_ratio", c.text.injection_ratio);
   read_if_present(text_section, "yaw_sigma_rad", c.text.yaw_sigma_rad);
   read_if_present(text_section, "reseed", c.text.reseed);
+  read_if_present(text_section, "explained_weight", c.text.explained_weight);
   read_if_present(text_section, "max_range_m", c.text.reading.max_range_m);
   read_if_present(text_section, "min_range_m", c.text.reading.min_range_m);
   read_if_present(text_section, "max_angle_rad", c.text.reading.max_angle_rad);
@@ -314,6 +315,7 @@ Json to_json(const LocalizerConfig& c) {
                {"injection_ratio", c.text.injection_ratio},
                {"yaw_sigma_rad", c.text.yaw_sigma_rad},
                {"reseed", c.text.reseed},
+               {"explained_weight", c.text.explained_weight},
                {"max_range_m", c.text.reading.max_range_m},
                {"min_range_m", c.text.reading.min_range_m},
                {"max_angle_rad", c.text.reading.max_angle_rad},

@@ -14,8 +14,8 @@ SignReseeder::SignReseeder(const Level& level, const LogHeader& header, const Te
   for (const Sign& s : level.signs) {
     const std::string text = level.sign_text(s);
     if (text.empty()) continue;
-    ReadableSign r{s.position, {}};
-    for (const size_t cell : readable_cells(grid_, s, config_.reading)) {
+    ReadableSign r{s.position, {}, readable_cells(grid_, s, config_.reading)};
+    for (const size_t cell : r.indices) {
       const auto w = static_cast<size_t>(grid_.width_px());
       r.cells.push_back(grid_.cell_center(static_cast<int>(cell % w), static_cast<int>(cell / w)));
     }
@@ -25,7 +25,7 @@ SignReseeder::SignReseeder(const Level& level, const LogHeader& header, const Te
   }
 }
 
-size_t SignReseeder::apply(const TextRecord& record, ParticleSet& particles, Rng& rng) {
+size_t SignReseeder::apply(const TextRecord& record, ParticleSet& particles, Rng& rng, double explained_weight) {
   if (signs_.empty() || record.camera < 0 || static_cast<size_t>(record.camera) >= cameras_.size()) return 0;
   const Pose2& cam = camera_poses_[static_cast<size_t>(record.camera)];
   size_t replaced = 0;
@@ -39,6 +39,19 @@ size_t SignReseeder::apply(const TextRecord& record, ParticleSet& particles, Rng
     if (last_match_ && *last_match_ == key) continue;
     last_match_ = std::move(key);
     const size_t n = particles.size();
+    if (explained_weight >= 0.0) {
+      double explained = 0.0;
+      for (size_t i = 0; i < n; ++i) {
+        const Eigen::Vector2i c = grid_.world_to_cell({particles.x_m[i], particles.y_m[i]});
+        if (!grid_.contains(c.x(), c.y())) continue;
+        const size_t index = grid_.index(c.x(), c.y());
+        const bool readable = std::any_of(matched.begin(), matched.end(), [&](size_t m) {
+          return std::binary_search(signs_[m].indices.begin(), signs_[m].indices.end(), index);
+        });
+        if (readable) explained += particles.weight[i];
+      }
+      if (explained >= explained_weight) continue;
+    }
     const auto count = std::min(n, static_cast<size_t>(std::llround(config_.injection_ratio * static_cast<double>(n))));
     if (count == 0) continue;
     // The weakest `count` particles, lowest index first among equals (deterministic).

@@ -29,13 +29,15 @@ class SignReseeder {
 
   [[nodiscard]] bool empty() const { return signs_.empty(); }
   // Applies the record's reads to `particles` (weights normalised before and after); returns
-  // how many particles were replaced.
-  size_t apply(const TextRecord& record, ParticleSet& particles, Rng& rng);
+  // how many particles were replaced. With `explained_weight` >= 0, a match is skipped when at
+  // least that share of the weight lies in cells a matched sign can be read from.
+  size_t apply(const TextRecord& record, ParticleSet& particles, Rng& rng, double explained_weight = -1.0);
 
  private:
   struct ReadableSign {
     Point2 position;
     std::vector<Point2> cells;  // centres of the free cells it can be read from
+    std::vector<size_t> indices;  // the same cells' grid indices, ascending
   };
 
   const OccupancyGrid& grid_;

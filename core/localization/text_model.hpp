@@ -41,6 +41,10 @@ struct TextConfig {
   // smcl and hsmcl also re-seed as tmcl does, where the map has signs: the likelihood alone
   // only weighs particles that are already near a sign (docs/localizer.md, "Text signs").
   bool reseed = true;
+  // ... unless this share of the weight already lies where a matched sign can be read from:
+  // the belief explains the read, and moving particles would only blur it. tmcl always
+  // re-seeds, as the paper's code (negative = always).
+  double explained_weight = 0.5;
 };
 
 class TextModel {

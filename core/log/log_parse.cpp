@@ -209,11 +209,17 @@ Detection parse_detection(const Json& v, const std::string& p, const Place& at) 
   return d;
 }
 
+// The header index of the record's "camera".
+int camera_of(const Json& j, const LogHeader& header, const Place& at) {
+  const std::string id = string(j, "camera", "", at);
+  const int camera = header.camera_index(id);
+  if (camera < 0) at.fail("/camera", "unknown camera \"" + id + "\" (not in the header)");
+  return camera;
+}
+
 DetectionsRecord parse_detections(const Json& j, const LogHeader& header, const Place& at) {
   DetectionsRecord r;
-  const std::string id = string(j, "camera", "", at);
-  r.camera = header.camera_index(id);
-  if (r.camera < 0) at.fail("/camera", "unknown camera \"" + id + "\" (not in the header)");
+  r.camera = camera_of(j, header, at);
   const Json& objects = required(j, "objects", "", at);
   if (!objects.is_array()) at.fail("/objects", "field \"objects\" must be an array");
   r.objects.reserve(objects.size());
@@ -244,9 +250,7 @@ TextRead parse_text_read(const Json& v, const std::string& p, const Place& at) {
 
 TextRecord parse_text(const Json& j, const LogHeader& header, const Place& at) {
   TextRecord r;
-  const std::string id = string(j, "camera", "", at);
-  r.camera = header.camera_index(id);
-  if (r.camera < 0) at.fail("/camera", "unknown camera \"" + id + "\" (not in the header)");
+  r.camera = camera_of(j, header, at);
   const Json& reads = required(j, "reads", "", at);
   if (!reads.is_array()) at.fail("/reads", "field \"reads\" must be an array");
   r.reads.reserve(reads.size());

@@ -126,7 +126,7 @@ void add_config_cases(std::vector<BadInputCase>& out) {
   add(kLocalizer, "duplicate key", lw("\"seed\": 7,", "\"seed\": 7,\n  \"seed\": 8,"),
       "<tmp>/localizer.json:5: /seed: duplicate key \"seed\" (a key may appear only once in an object)");
   add(kLocalizer, "unknown method", lw("\"hsmcl\"", "\"ekf\""),
-      "<tmp>/localizer.json:2: /method: expected one of \"mcl\", \"hmcl\", \"smcl\", \"hsmcl\", \"amcl\" (got "
+      "<tmp>/localizer.json:2: /method: expected one of \"mcl\", \"hmcl\", \"smcl\", \"hsmcl\", \"tmcl\", \"amcl\" (got "
       "string \"ekf\")");
   add(kLocalizer, "wrong type: particles is a string", lw("1000", "\"1000\""),
       "<tmp>/localizer.json:3: /particles: expected an integer (got string \"1000\")");
