@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <set>
 #include <string>
@@ -11,8 +12,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/atomic_write.hpp"
+#include "core/common/pose2.hpp"
 #include "core/map/image_codec.hpp"
 #include "core/map/maphisto.hpp"
+#include "core/signs/sign_reading.hpp"
 #include "core/map/region_raster.hpp"
 
 namespace floorcue {
@@ -280,6 +283,39 @@ std::string write_floor_plan(ExportContext& cx, const fs::path& dir) {
 
 }  // namespace
 
+// Signs as hsmcl's TextMaps/<room name>.png (what read_text_maps() reads back): red = the
+// sign's cell, blue = where it can be read from, green = the heading a reader faces (the
+// sign's facing turned round, -pi..pi as 0..255). MAPhisto has one text per room, its name:
+// a sign with its own text, or without a named room, or a room's second sign, is not written.
+void write_text_maps(ExportContext& cx, const fs::path& dir) {
+  std::set<int> written;
+  for (const Sign& s : cx.level.signs) {
+    const Room* room = cx.level.find_room(s.room_id);
+    if (room == nullptr || room->name.empty() || !s.text.empty() || written.count(room->id) != 0) {
+      cx.note(Severity::kWarning,
+              "sign " + std::to_string(s.id) + " (\"" + cx.level.sign_text(s) + "\") is not exported: " +
+                  "MAPhisto's TextMaps hold one sign per room, showing the room's name",
+              room == nullptr ? std::nullopt : std::optional<int>(room->id));
+      continue;
+    }
+    written.insert(room->id);
+    cv::Mat img = cv::Mat::zeros(cx.grid.height_px(), cx.grid.width_px(), CV_8UC3);
+    const double heading = wrap_angle(s.facing_rad + std::numbers::pi);
+    const auto green =
+        static_cast<uint8_t>(std::clamp(std::lround((heading + std::numbers::pi) / (2.0 * std::numbers::pi) * 255.0), 0L, 255L));
+    const auto width = static_cast<size_t>(cx.grid.width_px());
+    for (const size_t cell : readable_cells(cx.grid, s, {})) {
+      img.at<cv::Vec3b>(static_cast<int>(cell / width), static_cast<int>(cell % width)) = {255, green, 0};
+    }
+    const Eigen::Vector2i at = cx.grid.world_to_cell(s.position);
+    if (cx.grid.contains(at.x(), at.y())) img.at<cv::Vec3b>(at.y(), at.x())[2] = 255;
+    std::error_code ec;
+    fs::create_directories(dir / "TextMaps", ec);
+    if (ec) throw Error("cannot create folder: " + ec.message(), {(dir / "TextMaps").string()});
+    write_png(dir / "TextMaps" / (room->name + ".png"), img);
+  }
+}
+
 Diagnostics export_maphisto(const SemanticMap& map, size_t level_index, const fs::path& dir) {
   if (level_index >= map.levels.size()) {
     throw Error("level index " + std::to_string(level_index) + " out of range: the map has " +
@@ -309,6 +345,7 @@ Diagnostics export_maphisto(const SemanticMap& map, size_t level_index, const fs
   cv::Mat roomseg;
   cx.labels.convertTo(roomseg, CV_8U);
   write_png(dir / kMaphistoRoomSegName, roomseg);
+  write_text_maps(cx, dir);
   const std::string image = write_floor_plan(cx, dir);
   // floor.config last: a folder with a floor.config always has the files it names.
   write_file_atomic(dir / kMaphistoConfigName, floor_config(cx, image, per_room).dump(2) + "\n");

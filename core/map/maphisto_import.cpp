@@ -2,14 +2,19 @@
 // objects listed in several rooms, and id repair. See maphisto.hpp for the format.
 #include <algorithm>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <set>
 #include <tuple>
 #include <utility>
 #include <vector>
 
+#include <opencv2/imgcodecs.hpp>  // IMREAD_COLOR
+
 #include "core/common/atomic_write.hpp"
 #include "core/common/json_text.hpp"
+#include "core/common/pose2.hpp"
+#include "core/map/image_file.hpp"
 #include "core/map/maphisto.hpp"
 #include "core/map/maphisto_reader.hpp"
 
@@ -302,6 +307,68 @@ void add_objects(ConfigReader& r, const std::vector<Listing>& kept, const Occupa
   }
 }
 
+// hsmcl's TextMaps/<room name>.png (PlaceRecognition.cpp in the paper's code): red = the text's
+// footprint, blue = where it can be read from, green = the heading a robot must face to read
+// it (0..255 for -pi..pi), taken at the first blue pixel as the code does. Each becomes a sign
+// of its room at the footprint's centre, facing the heading's opposite (towards its reader);
+// the readable area is floorcue's own (sign_reading.hpp), so the blue extent is not kept.
+void read_text_maps(const fs::path& folder, Level& level, Diagnostics& warnings) {
+  const fs::path dir = folder / "TextMaps";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  const OccupancyGrid& grid = level.floor_plan.grid;
+  int next_id = 1;
+  const auto warn = [&](const fs::path& file, const std::string& message) {
+    Diagnostic d;
+    d.rule = "IMPORT";
+    d.message = message;
+    d.where.file = file.string();
+    warnings.push_back(std::move(d));
+  };
+  for (const Room& room : level.rooms) {
+    if (room.name.empty()) continue;
+    const fs::path file = dir / (room.name + ".png");
+    if (!fs::exists(file, ec)) continue;
+    cv::Mat image;
+    try {
+      image = read_image_file(file, cv::IMREAD_COLOR);
+    } catch (const Error& e) {
+      warn(file, e.message() + "; room \"" + room.name + "\" gets no sign from it");
+      continue;
+    }
+    if (image.empty()) {
+      warn(file, "not a readable image; room \"" + room.name + "\" gets no sign from it");
+      continue;
+    }
+    if (image.cols != grid.width_px() || image.rows != grid.height_px()) {
+      warn(file, "is " + std::to_string(image.cols) + " x " + std::to_string(image.rows) + " px, the floor plan " +
+                     std::to_string(grid.width_px()) + " x " + std::to_string(grid.height_px()) +
+                     "; room \"" + room.name + "\" gets no sign from it");
+      continue;
+    }
+    Point2 sum(0, 0);
+    int footprint = 0;
+    std::optional<int> heading;
+    for (int r = 0; r < image.rows; ++r) {
+      for (int c = 0; c < image.cols; ++c) {
+        const cv::Vec3b bgr = image.at<cv::Vec3b>(r, c);
+        if (bgr[2] != 0) {
+          sum += grid.cell_center(c, r);
+          ++footprint;
+        }
+        if (!heading && bgr[0] != 0) heading = bgr[1];
+      }
+    }
+    if (footprint == 0 || !heading) {
+      warn(file, std::string("has no ") + (footprint == 0 ? "text footprint (red)" : "readable area (blue)") +
+                     "; room \"" + room.name + "\" gets no sign from it");
+      continue;
+    }
+    const double robot_heading = static_cast<double>(*heading) / 255.0 * 2.0 * std::numbers::pi - std::numbers::pi;
+    level.signs.push_back({next_id++, room.id, "", sum / footprint, wrap_angle(robot_heading + std::numbers::pi)});
+  }
+}
+
 }  // namespace
 
 MaphistoImport import_maphisto(const fs::path& path) {
@@ -338,9 +405,10 @@ MaphistoImport import_maphisto(const fs::path& path) {
   check_listing_rooms(r, read.listings, labels);
   add_objects(r, merge_listings(r, read.listings), grid, level);
   level.rooms = std::move(read.rooms);
+  const fs::path folder = fs::absolute(config).parent_path();
+  read_text_maps(folder, level, out.warnings);
 
   SemanticMap& map = out.map;
-  const fs::path folder = fs::absolute(config).parent_path();
   map.name = folder.filename().string();
   for (size_t c = 0; c < class_names.size(); ++c) {
     ObjectClass* known = map.find_class(class_names[c]);

@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # The paper's ablation (Zimmerman et al., Sec. IV, Tables III-V) on simulated sequences of the
-# real JMap (../shared/data/hsmcl-jmap): 11 sequences over both floors, a world that differs
-# from the map as the paper's did (world.json), mcl / hmcl / smcl / hsmcl x 5 seeds at 10,000
-# particles. The room classifier of hmcl / hsmcl is trained on 5 further sequences (the
+# real JMap (../shared/data/hsmcl-jmap) with a door sign for each named room: 11 sequences over
+# both floors, a world that differs from the map as the paper's did (world.json), amcl / mcl /
+# tmcl / hmcl / smcl / hsmcl x 5 seeds at 10,000 particles. The room classifier of hmcl / hsmcl is trained on 5 further sequences (the
 # paper's T1-T5 were training recordings too). See README.md beside this script.
 #
 #   docs/experiments/paper-jmap/run.sh [OUT_DIR]      (default build/experiment-paper-jmap)
 #
 # Environment: FLOORCUE (binary, default build/cli/floorcue), JMAP (default ../shared/data/
-# hsmcl-jmap), PARTICLES (10000), RUNS (5), DURATION (seconds per sequence, 150), THREADS (all).
+# hsmcl-jmap), PARTICLES (10000), RUNS (5), DURATION (seconds per sequence, 150), THREADS (all),
+# METHODS (amcl,mcl,tmcl,hmcl,smcl,hsmcl).
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -29,6 +30,9 @@ start_s=$(date +%s)
 # The map once in floorcue's own format (the import repairs the MAPhisto file's known defects
 # and says so on stderr; docs/lint-rules.md, "The real JMap").
 "$floorcue" import maphisto "$jmap" -o "$out/jmap.floorcue.json" 2>"$out/import-warnings.txt"
+# Each room's name "corresponds to a text sign" (Sec. III-B): a door sign for every named room
+# (docs/signs.md), which the simulator reads and tmcl (and hsmcl) use.
+"$floorcue" signs place "$out/jmap.floorcue.json" --in-place >"$out/signs.txt" 2>&1
 
 # Sequence name, start (map metres) and seed. Seven start on the upper floor, four on the lower.
 sequences=(
@@ -59,7 +63,7 @@ while ((running > 0)); do wait -n; running=$((running - 1)); done
 "$floorcue" train-rooms "$out/jmap.floorcue.json" "${training[@]}" -o "$out/rooms.knn.json" >"$out/training/train-rooms.txt"
 echo "simulated ${#logs[@]} sequences and ${#training[@]} training runs in $(( $(date +%s) - start_s )) s" >&2
 
-"$floorcue" evaluate "$out/jmap.floorcue.json" "${logs[@]}" --methods mcl,hmcl,smcl,hsmcl --runs "$runs" \
+"$floorcue" evaluate "$out/jmap.floorcue.json" "${logs[@]}" --methods "${METHODS:-amcl,mcl,tmcl,hmcl,smcl,hsmcl}" --runs "$runs" \
   --particles "$particles" --threads "$threads" --rooms "$out/rooms.knn.json" -o "$out/report"
 echo "whole experiment: $(( $(date +%s) - start_s )) s; report in $out/report" >&2
 cat "$out/report/report.md"
