@@ -27,6 +27,7 @@
 #include "editor/widgets/object_list.hpp"
 #include "editor/widgets/preview_panel.hpp"
 #include "editor/widgets/room_panel.hpp"
+#include "editor/widgets/sign_panel.hpp"
 #include "editor/widgets/visibility_panel.hpp"
 
 namespace floorcue::editor {
@@ -91,6 +92,7 @@ void MainWindow::create_docks() {
   palette_ = new ClassPalette(this);
   room_panel_ = new RoomPanel(this);
   object_list_ = new ObjectList(this);
+  sign_panel_ = new SignPanel(this);
   lint_panel_ = new LintPanel(lint_, this);
   visibility_panel_ = new VisibilityPanel(visibility_, this);
   preview_panel_ = new PreviewPanel(this);
@@ -118,6 +120,8 @@ void MainWindow::create_docks() {
       dock(tr("Visibility"), "visibilityDock", scrolled(visibility_panel_), Qt::RightDockWidgetArea);
   tabifyDockWidget(rooms, objects);
   tabifyDockWidget(objects, visibility);
+  signs_dock_ = dock(tr("Sign"), "signDock", sign_panel_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(rooms, signs_dock_);
   rooms->raise();
   resizeDocks({rooms}, {300}, Qt::Horizontal);
   (void)history;
@@ -179,11 +183,16 @@ void MainWindow::on_document_changed(MapDocument* document) {
     connect(document, &MapDocument::modifiedChanged, this, &MainWindow::update_title);
     connect(document, &MapDocument::pathChanged, this, &MainWindow::update_title);
     connect(document, &MapDocument::selectionChanged, this, &MainWindow::update_actions);
+    // A sign clicked in the map shows its properties, wherever the docks were.
+    connect(document, &MapDocument::selectionChanged, this, [this, document] {
+      if (document->selected_sign() >= 0) signs_dock_->raise();
+    });
   }
   view_->set_map_scene(scene_.get());
   palette_->set_document(document, scene_.get());
   room_panel_->set_document(document);
   object_list_->set_document(document);
+  sign_panel_->set_document(document);
   lint_panel_->set_document(document);
   lint_->set_document(document);
   visibility_panel_->set_document(document, scene_.get());
@@ -238,7 +247,8 @@ void MainWindow::update_actions() {
   save_as_action_->setEnabled(doc != nullptr);
   export_action_->setEnabled(doc != nullptr);
   segment_action_->setEnabled(doc != nullptr && !doc->level().floor_plan.grid.empty());
-  delete_action_->setEnabled(has_selection);
+  place_door_signs_action_->setEnabled(doc != nullptr && !doc->level().floor_plan.grid.empty());
+  delete_action_->setEnabled(has_selection || (doc != nullptr && doc->selected_sign() >= 0));
   duplicate_action_->setEnabled(has_selection);
   apply_class_action_->setEnabled(has_selection);
 }

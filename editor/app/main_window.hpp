@@ -9,6 +9,7 @@
 
 class QAction;
 class QComboBox;
+class QDockWidget;
 class QDoubleSpinBox;
 class QLabel;
 class QMenu;
@@ -26,6 +27,7 @@ class MapScene;
 class MapView;
 class ObjectList;
 class RoomPanel;
+class SignPanel;
 class ToolManager;
 class UserPrompts;
 class PreviewPanel;
@@ -50,6 +52,7 @@ class MainWindow final : public QMainWindow {
   [[nodiscard]] ClassPalette* palette() const { return palette_; }
   [[nodiscard]] RoomPanel* room_panel() const { return room_panel_; }
   [[nodiscard]] ObjectList* object_list() const { return object_list_; }
+  [[nodiscard]] SignPanel* sign_panel() const { return sign_panel_; }
   [[nodiscard]] LintRunner* lint_runner() const { return lint_; }
   [[nodiscard]] LintPanel* lint_panel() const { return lint_panel_; }
   [[nodiscard]] VisibilityRunner* visibility_runner() const { return visibility_; }
@@ -72,6 +75,9 @@ class MainWindow final : public QMainWindow {
   void escape();
   // Replaces the level's rooms with automatic ones (core/map/room_segmentation), undoably.
   void segment_rooms();
+  // A door sign for every named room of the level that has none (core/signs/sign_placement),
+  // all in one undo step; says which rooms got none and why.
+  void place_door_signs();
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -104,6 +110,8 @@ class MainWindow final : public QMainWindow {
   ClassPalette* palette_ = nullptr;
   RoomPanel* room_panel_ = nullptr;
   ObjectList* object_list_ = nullptr;
+  SignPanel* sign_panel_ = nullptr;
+  QDockWidget* signs_dock_ = nullptr;
   LintPanel* lint_panel_ = nullptr;
   VisibilityPanel* visibility_panel_ = nullptr;
   PreviewPanel* preview_panel_ = nullptr;
@@ -122,6 +130,7 @@ class MainWindow final : public QMainWindow {
   QAction* save_as_action_ = nullptr;
   QAction* export_action_ = nullptr;
   QAction* segment_action_ = nullptr;
+  QAction* place_door_signs_action_ = nullptr;
   QAction* delete_action_ = nullptr;
   QAction* duplicate_action_ = nullptr;
   QAction* apply_class_action_ = nullptr;

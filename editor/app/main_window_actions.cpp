@@ -13,6 +13,7 @@
 
 #include "core/cad/cad_reader.hpp"
 #include "core/map/room_segmentation.hpp"
+#include "core/signs/sign_placement.hpp"
 #include "editor/app/file_controller.hpp"
 #include "editor/app/main_window.hpp"
 #include "editor/app/recent_files.hpp"
@@ -20,6 +21,7 @@
 #include "editor/commands/add_remove_objects.hpp"
 #include "editor/commands/change_object_class.hpp"
 #include "editor/commands/replace_rooms.hpp"
+#include "editor/commands/sign_commands.hpp"
 #include "editor/document/map_document.hpp"
 #include "editor/tools/tool_manager.hpp"
 #include "editor/view/map_scene.hpp"
@@ -106,6 +108,9 @@ void MainWindow::create_edit_menu() {
       named(menu->addAction(tr("&Segment rooms automatically"), this, &MainWindow::segment_rooms),
             "actionSegmentRooms");
   connect(room_panel_->segment_button(), &QPushButton::clicked, this, &MainWindow::segment_rooms);
+  place_door_signs_action_ =
+      named(menu->addAction(tr("Place &door signs"), this, &MainWindow::place_door_signs), "actionPlaceDoorSigns");
+  place_door_signs_action_->setToolTip(tr("A sign beside the door of every named room that has none"));
 }
 
 void MainWindow::create_view_menu() {
@@ -198,6 +203,10 @@ void MainWindow::new_from_cad() {
 
 void MainWindow::delete_selection() {
   MapDocument* doc = document();
+  if (doc != nullptr && doc->selected_sign() >= 0) {
+    doc->undo_stack()->push(new RemoveSigns(doc, doc->level_index(), {doc->selected_sign()}));
+    return;
+  }
   if (doc == nullptr || doc->selected_objects().empty()) return;
   const std::vector<int> ids(doc->selected_objects().begin(), doc->selected_objects().end());
   doc->undo_stack()->push(new RemoveObjects(doc, doc->level_index(), ids));
@@ -269,6 +278,29 @@ void MainWindow::segment_rooms() {
   for (size_t i = 0; i < rooms.size(); ++i) rooms[i].id = first_id + static_cast<int>(i);
   doc->undo_stack()->push(
       new ReplaceRooms(doc, doc->level_index(), std::move(rooms), tr("Segment rooms automatically")));
+}
+
+void MainWindow::place_door_signs() {
+  MapDocument* doc = document();
+  if (doc == nullptr || doc->level().floor_plan.grid.empty()) return;
+  SignPlacement placement;
+  try {
+    placement = floorcue::place_door_signs(doc->map(), static_cast<size_t>(doc->level_index()));
+  } catch (const std::exception& e) {
+    prompts_->show_error(this, tr("Place door signs"), QString::fromStdString(e.what()));
+    return;
+  }
+  if (!placement.placed.empty()) {
+    const QString text = placement.placed.size() == 1 ? tr("Place 1 door sign")
+                                                      : tr("Place %1 door signs").arg(placement.placed.size());
+    doc->undo_stack()->push(new AddSigns(doc, doc->level_index(), std::move(placement.placed), text));
+  }
+  if (!placement.skipped.empty()) {
+    QStringList skipped;
+    for (const std::string& s : placement.skipped) skipped << QString::fromStdString(s);
+    prompts_->show_notes(this, tr("Place door signs"),
+                         tr("Rooms that got no sign:\n%1").arg(skipped.join(QLatin1Char('\n'))));
+  }
 }
 
 void MainWindow::escape() {

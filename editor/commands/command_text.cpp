@@ -18,4 +18,15 @@ QString room_phrase(const Room& room) {
   return QObject::tr("room %1 \u201c%2\u201d").arg(room.id).arg(QString::fromStdString(room.name));
 }
 
+QString sign_phrase(const Level& level, const Sign& sign) {
+  const std::string text = level.sign_text(sign);
+  if (text.empty()) return QObject::tr("sign %1").arg(sign.id);
+  return QObject::tr("sign %1 \u201c%2\u201d").arg(sign.id).arg(QString::fromStdString(text));
+}
+
+QString signs_phrase(const Level& level, const std::vector<Sign>& signs) {
+  if (signs.size() == 1) return sign_phrase(level, signs.front());
+  return QObject::tr("%1 signs").arg(signs.size());
+}
+
 }  // namespace floorcue::editor

@@ -13,5 +13,8 @@ namespace floorcue::editor {
 [[nodiscard]] QString object_phrase(const Object& object);
 // "room 3 “Kitchen”" or "room 3" when unnamed.
 [[nodiscard]] QString room_phrase(const Room& room);
+// "sign 4 “Kitchen”" (what it says on `level`, "sign 4" when it says nothing), "8 signs".
+[[nodiscard]] QString sign_phrase(const Level& level, const Sign& sign);
+[[nodiscard]] QString signs_phrase(const Level& level, const std::vector<Sign>& signs);
 
 }  // namespace floorcue::editor

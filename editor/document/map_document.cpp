@@ -19,6 +19,7 @@ void MapDocument::set_level_index(int index) {
   level_index_ = index;
   selected_objects_.clear();
   selected_room_ = -1;
+  selected_sign_ = -1;
   emit levelChanged(index);
   emit selectionChanged();
 }
@@ -83,6 +84,12 @@ Room& MapDocument::room_mut(int level, int id) {
   Room* r = level_mut(level).find_room(id);
   if (r == nullptr) throw Error("no room " + std::to_string(id));
   return *r;
+}
+
+Sign& MapDocument::sign_mut(int level, int id) {
+  Sign* s = level_mut(level).find_sign(id);
+  if (s == nullptr) throw Error("no sign " + std::to_string(id));
+  return *s;
 }
 
 void MapDocument::insert_object(int level, const Object& object) {
@@ -151,10 +158,39 @@ void MapDocument::set_class_lidar_obstacle(const std::string& class_name, bool l
   emit classChanged(class_name);
 }
 
+void MapDocument::insert_sign(int level, const Sign& sign) {
+  std::vector<Sign>& signs = level_mut(level).signs;
+  // Id order, as objects keep it.
+  const auto at = std::upper_bound(signs.begin(), signs.end(), sign.id,
+                                   [](int id, const Sign& s) { return id < s.id; });
+  signs.insert(at, sign);
+  emit signAdded(level, sign.id);
+}
+
+Sign MapDocument::take_sign(int level, int id) {
+  std::vector<Sign>& signs = level_mut(level).signs;
+  const auto it = std::find_if(signs.begin(), signs.end(), [id](const Sign& s) { return s.id == id; });
+  if (it == signs.end()) throw Error("no sign " + std::to_string(id));
+  Sign taken = *it;
+  signs.erase(it);
+  if (level == level_index_ && selected_sign_ == id) {
+    selected_sign_ = -1;
+    emit selectionChanged();
+  }
+  emit signRemoved(level, id);
+  return taken;
+}
+
+void MapDocument::set_sign(int level, const Sign& sign) {
+  sign_mut(level, sign.id) = sign;
+  emit signChanged(level, sign.id);
+}
+
 void MapDocument::set_selected_objects(std::set<int> ids) {
   std::erase_if(ids, [this](int id) { return level().find_object(id) == nullptr; });
-  if (ids == selected_objects_) return;
+  if (ids == selected_objects_ && selected_sign_ < 0) return;
   selected_objects_ = std::move(ids);
+  selected_sign_ = -1;
   emit selectionChanged();
 }
 
@@ -162,6 +198,14 @@ void MapDocument::set_selected_room(int id) {
   if (id >= 0 && level().find_room(id) == nullptr) id = -1;
   if (id == selected_room_) return;
   selected_room_ = id;
+  emit selectionChanged();
+}
+
+void MapDocument::set_selected_sign(int id) {
+  if (id >= 0 && level().find_sign(id) == nullptr) id = -1;
+  if (id == selected_sign_ && selected_objects_.empty()) return;
+  selected_sign_ = id;
+  selected_objects_.clear();
   emit selectionChanged();
 }
 

@@ -62,12 +62,18 @@ class MapDocument : public QObject {
   void set_rooms(int level, std::vector<Room> rooms);
   void set_categories(std::vector<std::string> categories);
   void set_class_lidar_obstacle(const std::string& class_name, bool lidar_obstacle);
+  void insert_sign(int level, const Sign& sign);
+  [[nodiscard]] Sign take_sign(int level, int id);
+  void set_sign(int level, const Sign& sign);  // replaces the sign with sign.id
 
   // --- Selection: document state, not part of the model and not undoable ---
   [[nodiscard]] const std::set<int>& selected_objects() const { return selected_objects_; }
   void set_selected_objects(std::set<int> ids);
   [[nodiscard]] int selected_room() const { return selected_room_; }  // -1 = none
   void set_selected_room(int id);
+  // Objects or one sign are selected, never both: selecting either clears the other.
+  [[nodiscard]] int selected_sign() const { return selected_sign_; }  // -1 = none
+  void set_selected_sign(int id);
 
  Q_SIGNALS:
   void objectAdded(int level, int id);
@@ -77,6 +83,9 @@ class MapDocument : public QObject {
   void roomsReset(int level);
   void categoriesChanged();
   void classChanged(const std::string& class_name);  // a property of the class (not its name)
+  void signAdded(int level, int id);
+  void signRemoved(int level, int id);
+  void signChanged(int level, int id);
   void levelChanged(int level);
   void selectionChanged();
   void modifiedChanged(bool modified);
@@ -86,6 +95,7 @@ class MapDocument : public QObject {
   Level& level_mut(int index);
   Object& object_mut(int level, int id);
   Room& room_mut(int level, int id);
+  Sign& sign_mut(int level, int id);
   void rebase_image_paths(const std::filesystem::path& dir);
 
   SemanticMap map_;
@@ -94,6 +104,7 @@ class MapDocument : public QObject {
   DiskFingerprint fingerprint_;
   std::set<int> selected_objects_;
   int selected_room_ = -1;
+  int selected_sign_ = -1;
 };
 
 }  // namespace floorcue::editor

@@ -56,4 +56,10 @@ bool AbstractTool::near_px(const Point2& world, const QPoint& view_px) const {
   return std::hypot(at.x() - view_px.x(), at.y() - view_px.y()) <= kHandleTolerancePx;
 }
 
+double AbstractTool::tolerance_m() const {
+  const QPointF a = context_.view->mapToScene(QPoint(0, 0));
+  const QPointF b = context_.view->mapToScene(QPoint(100, 0));
+  return kHandleTolerancePx * std::hypot(b.x() - a.x(), b.y() - a.y()) / 100.0;
+}
+
 }  // namespace floorcue::editor

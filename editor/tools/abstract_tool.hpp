@@ -75,6 +75,8 @@ class AbstractTool : public QObject {
   [[nodiscard]] static bool is_drag(const QPoint& from_px, const QPoint& to_px);
   // Handle hit test in viewport pixels, so handles are as easy to grab at every zoom.
   [[nodiscard]] bool near_px(const Point2& world, const QPoint& view_px) const;
+  // The same tolerance in metres at the view's zoom, for hit tests on lines (signs).
+  [[nodiscard]] double tolerance_m() const;
 
   ToolContext context_;
 

@@ -1,5 +1,7 @@
 #include "editor/tools/select_tool.hpp"
 
+#include "core/signs/sign_snap.hpp"
+#include "editor/commands/sign_commands.hpp"
 #include "editor/document/map_document.hpp"
 #include "editor/view/map_scene.hpp"
 #include "editor/view/scene_coords.hpp"
@@ -34,6 +36,13 @@ void SelectTool::mouse_pressed(const ToolMouseEvent& event) {
     handle_ = *handle;
     const Object* object = document->level().find_object(*document->selected_objects().begin());
     start_rects_.push_back({object->id, object->rect, object->rect});
+    return;
+  }
+  // Signs hang over the objects by their walls, so they are hit first.
+  if (const int sign = context_.scene->sign_at(event.scene, tolerance_m()); sign >= 0 && !additive_) {
+    document->set_selected_sign(sign);
+    start_sign_ = *document->level().find_sign(sign);
+    mode_ = Mode::kMovingSign;
     return;
   }
   const int hit = context_.scene->object_at(event.scene);
@@ -74,6 +83,18 @@ std::vector<ObjectRectChange> SelectTool::moved_rects(const Point2& world) const
   return changes;
 }
 
+Sign SelectTool::dragged_sign(const Point2& world) const {
+  Sign sign = start_sign_;
+  const OccupancyGrid& grid = context_.document->level().floor_plan.grid;
+  // The grab point moves with the pointer; the sign follows it onto the nearest wall.
+  const Point2 to = start_sign_.position + (world - press_world_);
+  if (const std::optional<SignPose> pose = grid.empty() ? std::nullopt : snap_sign_to_wall(grid, to)) {
+    sign.position = pose->position;
+    sign.facing_rad = pose->facing_rad;
+  }
+  return sign;
+}
+
 ObjectRectChange SelectTool::resized_rect(const Point2& world) const {
   ObjectRectChange c = start_rects_.front();
   c.after = resize_rect(c.before, handle_, context_.settings->snap(world));
@@ -104,6 +125,9 @@ void SelectTool::mouse_moved(const ToolMouseEvent& event) {
       context_.scene->set_handles(points);
       break;
     }
+    case Mode::kMovingSign:
+      context_.scene->preview_sign(dragged_sign(event.world));
+      break;
     case Mode::kIdle:
       break;
   }
@@ -126,6 +150,12 @@ void SelectTool::mouse_released(const ToolMouseEvent& event) {
     if (change.after != change.before && change.after.valid()) {
       document->undo_stack()->push(new ChangeObjectRects(document, document->level_index(), {change},
                                                          ChangeObjectRects::Kind::kResize));
+    }
+  } else if (mode == Mode::kMovingSign && dragged_) {
+    const Sign moved = dragged_sign(event.world);
+    if (moved != start_sign_) {
+      document->undo_stack()->push(
+          new MoveSign(document, document->level_index(), moved.id, moved.position, moved.facing_rad));
     }
   } else if (mode == Mode::kRubberBand) {
     std::set<int> ids = context_.scene->objects_in(QRectF(press_scene_, event.scene));

@@ -1,6 +1,7 @@
 #include "editor/tools/tool_manager.hpp"
 
 #include "editor/tools/draw_object_tool.hpp"
+#include "editor/tools/place_sign_tool.hpp"
 #include "editor/tools/room_tool.hpp"
 #include "editor/tools/see_from_here_tool.hpp"
 #include "editor/tools/select_tool.hpp"
@@ -9,7 +10,8 @@
 namespace floorcue::editor {
 
 ToolManager::ToolManager(QObject* parent) : QObject(parent) {
-  tools_ = {new SelectTool(this), new DrawObjectTool(this), new RoomTool(this), new SeeFromHereTool(this)};
+  tools_ = {new SelectTool(this), new DrawObjectTool(this), new RoomTool(this), new PlaceSignTool(this),
+            new SeeFromHereTool(this)};
   for (AbstractTool* tool : tools_)
     connect(tool, &AbstractTool::statusMessage, this, &ToolManager::statusMessage);
   active_ = tools_.front();

@@ -1,10 +1,12 @@
 #include "editor/view/map_items.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 
 #include <QBrush>
 #include <QFont>
+#include <QPainterPath>
 #include <QPen>
 
 #include "core/render/map_render.hpp"
@@ -18,6 +20,18 @@ QPen cosmetic_pen(const QColor& color, double width_px, Qt::PenStyle style = Qt:
   QPen pen(color, width_px, style);
   pen.setCosmetic(true);
   return pen;
+}
+
+// core/render/map_render.cpp's sign colour (kSignColor there, which its header does not export).
+const QColor kSignBlue(0x1f, 0x3a, 0x93);
+const QColor kSelectionBlue(20, 110, 255);
+
+double distance_to_segment(const QPointF& p, const QLineF& segment) {
+  const QPointF d = segment.p2() - segment.p1();
+  const double length2 = QPointF::dotProduct(d, d);
+  const double t = length2 <= 0 ? 0.0 : std::clamp(QPointF::dotProduct(p - segment.p1(), d) / length2, 0.0, 1.0);
+  const QPointF foot = segment.p1() + t * d;
+  return std::hypot(p.x() - foot.x(), p.y() - foot.y());
 }
 
 // Centre of mass of the polygon's area, or of its vertices when the area vanishes.
@@ -98,6 +112,42 @@ void RoomItem::set_highlighted(bool selected) {
                   : cosmetic_pen(tint_.darker(170), 1.0, Qt::DashLine));
 }
 
+SignItem::SignItem(int id) : id_(id), plaque_(new QGraphicsLineItem(this)) { setZValue(z::kSigns); }
+
+void SignItem::update_from(const Sign& sign) {
+  const Point2 facing(std::cos(sign.facing_rad), std::sin(sign.facing_rad));
+  const Point2 along(-facing.y(), facing.x());
+  plaque_->setLine(QLineF(to_scene(sign.position - kHalfWidthM * along), to_scene(sign.position + kHalfWidthM * along)));
+  shaft_ = QLineF(to_scene(sign.position), to_scene(sign.position + kArrowM * facing));
+  // The arrow head: two barbs a quarter of the shaft long, 30 degrees off it.
+  const Point2 tip = sign.position + kArrowM * facing;
+  QPainterPath path;
+  path.moveTo(shaft_.p1());
+  path.lineTo(shaft_.p2());
+  for (const double side : {1.0, -1.0}) {
+    const double a = sign.facing_rad + side * 2.618;  // 150 degrees: back along the shaft
+    path.moveTo(shaft_.p2());
+    path.lineTo(to_scene(tip + 0.25 * kArrowM * Point2(std::cos(a), std::sin(a))));
+  }
+  setPath(path);
+  set_highlighted(highlighted_);
+}
+
+void SignItem::set_highlighted(bool selected) {
+  highlighted_ = selected;
+  const QColor color = selected ? kSelectionBlue : kSignBlue;
+  // Three times the arrow's width, as the renderer draws the plaque.
+  QPen plaque = cosmetic_pen(color, selected ? 7.5 : 4.5);
+  plaque.setCapStyle(Qt::FlatCap);  // as long as the sign, not a pen width more
+  plaque_->setPen(plaque);
+  setPen(cosmetic_pen(color, selected ? 2.5 : 1.5));
+}
+
+bool SignItem::hit(const QPointF& scene_pos, double tolerance_m) const {
+  return distance_to_segment(scene_pos, plaque_->line()) <= tolerance_m ||
+         distance_to_segment(scene_pos, shaft_) <= tolerance_m;
+}
+
 HandleItem::HandleItem(QGraphicsItem* parent) : QGraphicsRectItem(parent) {
   setFlag(QGraphicsItem::ItemIgnoresTransformations);
   setRect(-kSizePx / 2, -kSizePx / 2, kSizePx, kSizePx);
@@ -111,6 +161,8 @@ QColor class_color(const SemanticMap& map, const std::string& class_name) {
   if (c == nullptr) return {128, 128, 128};
   return {c->color.r, c->color.g, c->color.b};
 }
+
+QColor sign_color() { return kSignBlue; }
 
 QColor category_tint(const SemanticMap& map, const std::string& category) {
   // Qualitative palette (ColorBrewer Set2), one colour per category index.

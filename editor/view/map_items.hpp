@@ -1,5 +1,7 @@
 #pragma once
 
+#include <QGraphicsLineItem>
+#include <QGraphicsPathItem>
 #include <QGraphicsPolygonItem>
 #include <QGraphicsRectItem>
 #include <QGraphicsSimpleTextItem>
@@ -13,6 +15,7 @@ namespace z {
 inline constexpr double kFloorPlan = 0;
 inline constexpr double kRooms = 1;
 inline constexpr double kObjects = 2;  // + a little per object: small objects above big ones
+inline constexpr double kSigns = 8;    // on their walls, over every object
 inline constexpr double kLabels = 9;
 inline constexpr double kOverlay = 10;
 inline constexpr double kHandles = 20;
@@ -58,6 +61,27 @@ class RoomLabel final : public QGraphicsSimpleTextItem {
   void update_from(const Room& room);
 };
 
+// One sign as `floorcue render` draws it: a thick plaque along its wall and an arrow the way it
+// faces (core/render/map_render.cpp), in the renderer's sign colour; selected, in the selection
+// blue. Its length along the wall and the arrow's are the renderer's too.
+class SignItem final : public QGraphicsPathItem {
+ public:
+  static constexpr double kHalfWidthM = 0.2;
+  static constexpr double kArrowM = 0.45;
+  explicit SignItem(int id);
+  [[nodiscard]] int id() const { return id_; }
+  void update_from(const Sign& sign);
+  void set_highlighted(bool selected);
+  // Whether a scene point is within `tolerance_m` of the plaque or the arrow's shaft.
+  [[nodiscard]] bool hit(const QPointF& scene_pos, double tolerance_m) const;
+
+ private:
+  int id_;
+  QGraphicsLineItem* plaque_;
+  QLineF shaft_;
+  bool highlighted_ = false;
+};
+
 // A grab handle drawn the same size in pixels at every zoom.
 class HandleItem final : public QGraphicsRectItem {
  public:
@@ -68,5 +92,7 @@ class HandleItem final : public QGraphicsRectItem {
 // Display colour of a class (grey for an unknown one) and tint of a room category.
 [[nodiscard]] QColor class_color(const SemanticMap& map, const std::string& class_name);
 [[nodiscard]] QColor category_tint(const SemanticMap& map, const std::string& category);
+// The colour signs are drawn in (as `floorcue render` draws them).
+[[nodiscard]] QColor sign_color();
 
 }  // namespace floorcue::editor

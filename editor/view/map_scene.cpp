@@ -11,6 +11,7 @@
 #include <QPen>
 
 #include "core/map/lidar_obstacles.hpp"
+#include "core/signs/sign_reading.hpp"
 #include "editor/document/map_document.hpp"
 #include "editor/view/floor_plan_image.hpp"
 #include "editor/view/map_items.hpp"
@@ -28,6 +29,9 @@ MapScene::MapScene(MapDocument* document, QObject* parent) : QGraphicsScene(pare
   connect(document_, &MapDocument::objectChanged, this, on_level(&MapScene::update_object));
   connect(document_, &MapDocument::objectRemoved, this, on_level(&MapScene::remove_object_item));
   connect(document_, &MapDocument::roomChanged, this, on_level(&MapScene::update_room));
+  connect(document_, &MapDocument::signAdded, this, on_level(&MapScene::update_sign));
+  connect(document_, &MapDocument::signChanged, this, on_level(&MapScene::update_sign));
+  connect(document_, &MapDocument::signRemoved, this, on_level(&MapScene::update_sign));
   connect(document_, &MapDocument::roomsReset, this, [this](int level) {
     if (level == document_->level_index()) rebuild_rooms();
   });
@@ -57,9 +61,12 @@ void MapScene::rebuild() {
   objects_.clear();
   rooms_.clear();
   labels_.clear();
+  signs_.clear();
   handles_.clear();
   floor_plan_ = nullptr;
   visibility_ = nullptr;
+  readable_ = nullptr;
+  readable_sign_.reset();
   rays_ = nullptr;
   preview_ = nullptr;
   preview_particles_ = 0;
@@ -76,6 +83,7 @@ void MapScene::rebuild() {
   draft_->setVisible(false);
   rebuild_rooms();
   for (const Object& o : document_->level().objects) update_object(o.id);
+  for (const Sign& s : document_->level().signs) update_sign(s.id);
   const QRectF r = map_rect();
   const double margin = 0.25 * std::max(r.width(), r.height());
   setSceneRect(r.adjusted(-margin, -margin, margin, margin));
@@ -112,6 +120,48 @@ void MapScene::remove_object_item(int id) {
   objects_.erase(it);
 }
 
+void MapScene::update_sign(int id) {
+  const Sign* sign = document_->level().find_sign(id);
+  if (sign == nullptr) {
+    if (const auto it = signs_.find(id); it != signs_.end()) {
+      delete it->second;
+      signs_.erase(it);
+    }
+    return;
+  }
+  SignItem*& item = signs_[id];
+  if (item == nullptr) {
+    item = new SignItem(id);
+    addItem(item);
+  }
+  item->update_from(*sign);
+  item->set_highlighted(document_->selected_sign() == id);
+  if (id == document_->selected_sign()) update_readable();
+}
+
+void MapScene::update_readable() {
+  const Sign* sign = document_->level().find_sign(document_->selected_sign());
+  const OccupancyGrid& grid = document_->level().floor_plan.grid;
+  if (sign != nullptr && readable_sign_ == *sign) return;
+  delete readable_;
+  readable_ = nullptr;
+  readable_sign_.reset();
+  if (sign == nullptr || grid.empty()) return;
+  // One sign's cells within its reading range: milliseconds, so no worker thread as for the
+  // visibility maps.
+  const QImage image = readable_cells_image(grid, readable_cells(grid, *sign, SignReadingConfig{}), sign_color());
+  readable_ = addPixmap(QPixmap::fromImage(image));
+  readable_->setTransformationMode(Qt::FastTransformation);
+  readable_->setTransform(QTransform::fromScale(grid.resolution_m_per_px(), grid.resolution_m_per_px()));
+  readable_->setPos(to_scene(grid.corner(0, 0)));
+  readable_->setZValue(z::kRooms + 0.6);  // as the visibility heat map: under the objects
+  readable_sign_ = *sign;
+}
+
+QImage MapScene::readable_overlay() const {
+  return readable_ == nullptr ? QImage() : readable_->pixmap().toImage();
+}
+
 void MapScene::update_room(int id) {
   const Room* room = document_->level().find_room(id);
   RoomItem*& item = rooms_[id];
@@ -137,6 +187,15 @@ void MapScene::update_room(int id) {
 void MapScene::update_selection() {
   for (const auto& [id, item] : objects_) item->set_highlighted(document_->selected_objects().contains(id));
   for (const auto& [id, item] : rooms_) item->set_highlighted(document_->selected_room() == id);
+  for (const auto& [id, item] : signs_) item->set_highlighted(document_->selected_sign() == id);
+  update_readable();
+}
+
+int MapScene::sign_at(const QPointF& scene_pos, double tolerance_m) const {
+  for (const auto& [id, item] : signs_) {
+    if (item->hit(scene_pos, tolerance_m)) return id;
+  }
+  return -1;
 }
 
 int MapScene::object_at(const QPointF& scene_pos) const {
@@ -200,8 +259,13 @@ void MapScene::preview_room_region(int id, const Polygon& region) {
   it->second->setPolygon(polygon);
 }
 
+void MapScene::preview_sign(const Sign& sign) {
+  if (const auto it = signs_.find(sign.id); it != signs_.end()) it->second->update_from(sign);
+}
+
 void MapScene::end_previews() {
   for (const Object& o : document_->level().objects) update_object(o.id);
+  for (const Sign& s : document_->level().signs) update_sign(s.id);
   for (const Room& r : document_->level().rooms) update_room(r.id);
   set_draft_rect({}, {});
   set_handles({});

@@ -27,6 +27,17 @@ QImage visibility_heat_image(const VisibilityMap& vis, int class_index) {
   return image;
 }
 
+QImage readable_cells_image(const OccupancyGrid& grid, const std::vector<size_t>& cells, const QColor& color) {
+  QImage image(grid.width_px(), grid.height_px(), QImage::Format_ARGB32);
+  image.fill(Qt::transparent);
+  const QRgb pixel = qRgba(color.red(), color.green(), color.blue(), kOverlayAlpha / 2);
+  const auto width = static_cast<size_t>(grid.width_px());
+  for (const size_t cell : cells) {
+    reinterpret_cast<QRgb*>(image.scanLine(static_cast<int>(cell / width)))[cell % width] = pixel;
+  }
+  return image;
+}
+
 std::vector<SceneRay> visible_rays(const SemanticMap& map, const OccupancyGrid& grid,
                                    const VisibilityConfig& config, const Point2& from,
                                    const std::vector<VisibleObject>& visible) {

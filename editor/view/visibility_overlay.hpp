@@ -17,6 +17,11 @@ namespace floorcue::editor {
 // nothing of it are transparent.
 [[nodiscard]] QImage visibility_heat_image(const VisibilityMap& vis, int class_index);
 
+// One pixel per cell of `grid`: the cells a sign can be read from (core's readable_cells),
+// in `color`, half transparent; the others transparent.
+[[nodiscard]] QImage readable_cells_image(const OccupancyGrid& grid, const std::vector<size_t>& cells,
+                                          const QColor& color);
+
 // A ray of the visibility model, in scene coordinates, coloured by class.
 struct SceneRay {
   QLineF line;
