@@ -9,9 +9,8 @@ namespace floorcue {
 namespace {
 
 struct CellFace {
-  Eigen::Vector2i wall;      // the occupied cell
-  Eigen::Vector2i out;       // column/row step to the free cell across the face
-  Point2 foot{0, 0};         // the click's nearest point on the face
+  Eigen::Vector2i out;  // column/row step from the occupied cell to the free one across the face
+  Point2 foot{0, 0};    // the click's nearest point on the face
   double distance_m = 0.0;
 };
 
@@ -27,7 +26,7 @@ CellFace face_of(const OccupancyGrid& grid, const Eigen::Vector2i& wall, const E
   const Point2 middle = c + half * normal;
   const double t = std::clamp((click - middle).dot(along), -half, half);
   const Point2 foot = middle + t * along;
-  return {wall, out, foot, (click - foot).norm()};
+  return {out, foot, (click - foot).norm()};
 }
 
 }  // namespace
@@ -51,7 +50,8 @@ std::optional<SignPose> snap_sign_to_wall(const OccupancyGrid& grid, const Point
     }
   }
   if (!best) return std::nullopt;
-  return SignPose{best->foot, std::atan2(static_cast<double>(-best->out.y()), static_cast<double>(best->out.x()))};
+  return SignPose{best->foot,
+                  std::atan2(static_cast<double>(-best->out.y()), static_cast<double>(best->out.x()))};
 }
 
 }  // namespace floorcue

@@ -108,8 +108,8 @@ void MainWindow::create_edit_menu() {
       named(menu->addAction(tr("&Segment rooms automatically"), this, &MainWindow::segment_rooms),
             "actionSegmentRooms");
   connect(room_panel_->segment_button(), &QPushButton::clicked, this, &MainWindow::segment_rooms);
-  place_door_signs_action_ =
-      named(menu->addAction(tr("Place &door signs"), this, &MainWindow::place_door_signs), "actionPlaceDoorSigns");
+  place_door_signs_action_ = named(
+      menu->addAction(tr("Place &door signs"), this, &MainWindow::place_door_signs), "actionPlaceDoorSigns");
   place_door_signs_action_->setToolTip(tr("A sign beside the door of every named room that has none"));
 }
 
@@ -291,8 +291,9 @@ void MainWindow::place_door_signs() {
     return;
   }
   if (!placement.placed.empty()) {
-    const QString text = placement.placed.size() == 1 ? tr("Place 1 door sign")
-                                                      : tr("Place %1 door signs").arg(placement.placed.size());
+    const QString text = placement.placed.size() == 1
+                             ? tr("Place 1 door sign")
+                             : tr("Place %1 door signs").arg(placement.placed.size());
     doc->undo_stack()->push(new AddSigns(doc, doc->level_index(), std::move(placement.placed), text));
   }
   if (!placement.skipped.empty()) {

@@ -32,14 +32,14 @@ void AddRemoveSigns::remove_signs() {
 }
 
 AddSigns::AddSigns(MapDocument* document, int level, std::vector<Sign> signs, const QString& text)
-    : AddRemoveSigns(document, level, signs,
-                     text.isEmpty() ? QObject::tr("Add %1").arg(signs_phrase(document->level(level), signs))
-                                    : text) {}
+    : AddRemoveSigns(
+          document, level, signs,
+          text.isEmpty() ? QObject::tr("Add %1").arg(signs_phrase(document->level(level), signs)) : text) {}
 
 RemoveSigns::RemoveSigns(MapDocument* document, int level, const std::vector<int>& ids)
-    : AddRemoveSigns(
-          document, level, existing_signs(*document, level, ids),
-          QObject::tr("Delete %1").arg(signs_phrase(document->level(level), existing_signs(*document, level, ids)))) {}
+    : AddRemoveSigns(document, level, existing_signs(*document, level, ids),
+                     QObject::tr("Delete %1")
+                         .arg(signs_phrase(document->level(level), existing_signs(*document, level, ids)))) {}
 
 ChangeSign::ChangeSign(MapDocument* document, int level, int sign_id) : document_(document), level_(level) {
   const Sign* sign = document->level(level).find_sign(sign_id);
@@ -57,16 +57,18 @@ MoveSign::MoveSign(MapDocument* document, int level, int sign_id, const Point2& 
   after_.position = position;
   after_.facing_rad = facing_rad;
   const QString what = sign_phrase(document->level(level), before());
-  setText(position == before().position ? QObject::tr("Turn %1").arg(what) : QObject::tr("Move %1").arg(what));
+  setText(position == before().position ? QObject::tr("Turn %1").arg(what)
+                                        : QObject::tr("Move %1").arg(what));
 }
 
 ChangeSignText::ChangeSignText(MapDocument* document, int level, int sign_id, std::string text)
     : ChangeSign(document, level, sign_id) {
   after_.text = std::move(text);
   const QString what = sign_phrase(document->level(level), before());
-  setText(after_.text.empty() ? QObject::tr("Show the room's name on %1").arg(what)
-                              : QObject::tr("Set text of %1 to \u201c%2\u201d")
-                                    .arg(what, QString::fromStdString(after_.text)));
+  setText(
+      after_.text.empty()
+          ? QObject::tr("Show the room's name on %1").arg(what)
+          : QObject::tr("Set text of %1 to \u201c%2\u201d").arg(what, QString::fromStdString(after_.text)));
 }
 
 ChangeSignRoom::ChangeSignRoom(MapDocument* document, int level, int sign_id, int room_id)

@@ -161,8 +161,8 @@ void MapDocument::set_class_lidar_obstacle(const std::string& class_name, bool l
 void MapDocument::insert_sign(int level, const Sign& sign) {
   std::vector<Sign>& signs = level_mut(level).signs;
   // Id order, as objects keep it.
-  const auto at = std::upper_bound(signs.begin(), signs.end(), sign.id,
-                                   [](int id, const Sign& s) { return id < s.id; });
+  const auto at =
+      std::upper_bound(signs.begin(), signs.end(), sign.id, [](int id, const Sign& s) { return id < s.id; });
   signs.insert(at, sign);
   emit signAdded(level, sign.id);
 }

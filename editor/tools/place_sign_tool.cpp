@@ -7,7 +7,8 @@
 
 namespace floorcue::editor {
 
-PlaceSignTool::PlaceSignTool(QObject* parent) : AbstractTool(tr("Place sign"), QKeySequence(Qt::Key_T), parent) {}
+PlaceSignTool::PlaceSignTool(QObject* parent)
+    : AbstractTool(tr("Place sign"), QKeySequence(Qt::Key_T), parent) {}
 
 void PlaceSignTool::mouse_pressed(const ToolMouseEvent& event) {
   if (event.button != Qt::LeftButton) return;

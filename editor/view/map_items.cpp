@@ -29,7 +29,8 @@ const QColor kSelectionBlue(20, 110, 255);
 double distance_to_segment(const QPointF& p, const QLineF& segment) {
   const QPointF d = segment.p2() - segment.p1();
   const double length2 = QPointF::dotProduct(d, d);
-  const double t = length2 <= 0 ? 0.0 : std::clamp(QPointF::dotProduct(p - segment.p1(), d) / length2, 0.0, 1.0);
+  const double t =
+      length2 <= 0 ? 0.0 : std::clamp(QPointF::dotProduct(p - segment.p1(), d) / length2, 0.0, 1.0);
   const QPointF foot = segment.p1() + t * d;
   return std::hypot(p.x() - foot.x(), p.y() - foot.y());
 }
@@ -117,7 +118,8 @@ SignItem::SignItem(int id) : id_(id), plaque_(new QGraphicsLineItem(this)) { set
 void SignItem::update_from(const Sign& sign) {
   const Point2 facing(std::cos(sign.facing_rad), std::sin(sign.facing_rad));
   const Point2 along(-facing.y(), facing.x());
-  plaque_->setLine(QLineF(to_scene(sign.position - kHalfWidthM * along), to_scene(sign.position + kHalfWidthM * along)));
+  plaque_->setLine(
+      QLineF(to_scene(sign.position - kHalfWidthM * along), to_scene(sign.position + kHalfWidthM * along)));
   shaft_ = QLineF(to_scene(sign.position), to_scene(sign.position + kArrowM * facing));
   // The arrow head: two barbs a quarter of the shaft long, 30 degrees off it.
   const Point2 tip = sign.position + kArrowM * facing;

@@ -149,7 +149,8 @@ void MapScene::update_readable() {
   if (sign == nullptr || grid.empty()) return;
   // One sign's cells within its reading range: milliseconds, so no worker thread as for the
   // visibility maps.
-  const QImage image = readable_cells_image(grid, readable_cells(grid, *sign, SignReadingConfig{}), sign_color());
+  const QImage image =
+      readable_cells_image(grid, readable_cells(grid, *sign, SignReadingConfig{}), sign_color());
   readable_ = addPixmap(QPixmap::fromImage(image));
   readable_->setTransformationMode(Qt::FastTransformation);
   readable_->setTransform(QTransform::fromScale(grid.resolution_m_per_px(), grid.resolution_m_per_px()));

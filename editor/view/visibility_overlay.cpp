@@ -27,7 +27,8 @@ QImage visibility_heat_image(const VisibilityMap& vis, int class_index) {
   return image;
 }
 
-QImage readable_cells_image(const OccupancyGrid& grid, const std::vector<size_t>& cells, const QColor& color) {
+QImage readable_cells_image(const OccupancyGrid& grid, const std::vector<size_t>& cells,
+                            const QColor& color) {
   QImage image(grid.width_px(), grid.height_px(), QImage::Format_ARGB32);
   image.fill(Qt::transparent);
   const QRgb pixel = qRgba(color.red(), color.green(), color.blue(), kOverlayAlpha / 2);

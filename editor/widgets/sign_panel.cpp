@@ -39,7 +39,8 @@ SignPanel::SignPanel(QWidget* parent)
   facing_->setDecimals(1);
   facing_->setWrapping(true);
   facing_->setSuffix(QStringLiteral("\u00b0"));
-  facing_->setToolTip(tr("Direction the sign's face points to, towards its readers (0\u00b0 = east, 90\u00b0 = north)"));
+  facing_->setToolTip(
+      tr("Direction the sign's face points to, towards its readers (0\u00b0 = east, 90\u00b0 = north)"));
   auto* form = new QFormLayout;
   form->addRow(tr("Text"), text_);
   form->addRow(tr("Room"), room_);
@@ -84,7 +85,8 @@ void SignPanel::rebuild_rooms() {
 }
 
 void SignPanel::show_selected() {
-  const Sign* sign = document_ == nullptr ? nullptr : document_->level().find_sign(document_->selected_sign());
+  const Sign* sign =
+      document_ == nullptr ? nullptr : document_->level().find_sign(document_->selected_sign());
   updating_ = true;
   text_->setEnabled(sign != nullptr);
   room_->setEnabled(sign != nullptr);
@@ -99,7 +101,7 @@ void SignPanel::show_selected() {
     const Room* room = document_->level().find_room(sign->room_id);
     text_->setText(QString::fromStdString(sign->text));
     text_->setPlaceholderText(room == nullptr || room->name.empty() ? tr("(no text)")
-                                                                     : QString::fromStdString(room->name));
+                                                                    : QString::fromStdString(room->name));
     room_->setCurrentIndex(std::max(0, room_->findData(sign->room_id)));
     facing_->setValue(facing_deg(sign->facing_rad));
     details_->setText(tr("Sign %1 at (%2, %3) m")

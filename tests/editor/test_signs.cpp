@@ -113,7 +113,8 @@ class TestSigns : public QObject {
     QCOMPARE(sign(2)->facing_rad, -1.5);
     QCOMPARE(sign(2)->room_id, 3);  // a move keeps what the sign says
 
-    check_do_undo_redo(new MoveSign(doc(), level, 2, sign(2)->position, 0.5), "Turn sign 2 \u201cOffice 102\u201d");
+    check_do_undo_redo(new MoveSign(doc(), level, 2, sign(2)->position, 0.5),
+                       "Turn sign 2 \u201cOffice 102\u201d");
 
     check_do_undo_redo(new ChangeSignText(doc(), level, 4, "Office 103 (Dr. Li)"),
                        "Set text of sign 4 \u201cOffice 103\u201d to \u201cOffice 103 (Dr. Li)\u201d");
@@ -125,7 +126,8 @@ class TestSigns : public QObject {
     check_do_undo_redo(new ChangeSignRoom(doc(), level, 5, 7),
                        "Set room of sign 5 \u201cOffice 104\u201d to room 7 \u201cMeeting room\u201d");
     QCOMPARE(doc()->level().sign_text(*sign(5)), std::string("Meeting room"));
-    check_do_undo_redo(new ChangeSignRoom(doc(), level, 5, -1), "Set room of sign 5 \u201cMeeting room\u201d to none");
+    check_do_undo_redo(new ChangeSignRoom(doc(), level, 5, -1),
+                       "Set room of sign 5 \u201cMeeting room\u201d to none");
     QCOMPARE(sign(5)->room_id, -1);
   }
 
@@ -153,7 +155,7 @@ class TestSigns : public QObject {
     QVERIFY2(std::abs(placed->position.x() - 2.5) < 0.05, QByteArray::number(placed->position.x()));
     QVERIFY2(std::abs(placed->position.y() - 7.3) < 1e-9, QByteArray::number(placed->position.y(), 'g', 17));
     QCOMPARE(placed->facing_rad, -std::numbers::pi / 2);  // away from the wall, towards the click
-    QCOMPARE(placed->room_id, 1);                          // the corridor
+    QCOMPARE(placed->room_id, 1);                         // the corridor
     QCOMPARE(doc()->selected_sign(), 9);
     // Where lint wants it: a wall behind, free floor in front, readable.
     QVERIFY(sign_findings(doc()->map(), 9).empty());
@@ -244,7 +246,8 @@ class TestSigns : public QObject {
     open(true);
     const std::string stripped = canonical();
     QVERIFY(doc()->level().signs.empty());
-    const std::string expected = to_canonical_text(load_semantic_map(kDemoOffice / "demo-office.floorcue.json"));
+    const std::string expected =
+        to_canonical_text(load_semantic_map(kDemoOffice / "demo-office.floorcue.json"));
     QAction* action = window_->findChild<QAction*>("actionPlaceDoorSigns");
     QVERIFY(action != nullptr && action->isEnabled());
     action->trigger();
