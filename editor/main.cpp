@@ -105,6 +105,7 @@ int screenshot(floorcue::editor::MainWindow& window, const QCommandLineParser& a
   if (floorcue::editor::MapDocument* doc = window.document()) {
     if (args.isSet("select-room")) doc->set_selected_room(args.value("select-room").toInt());
     if (args.isSet("select-object")) doc->set_selected_objects({args.value("select-object").toInt()});
+    if (args.isSet("select-sign")) doc->set_selected_sign(args.value("select-sign").toInt());
   }
   window.view()->fit_to_window();
   window.wait_for_lint(60000);  // show the findings of the map, not "Linting…"
@@ -137,6 +138,7 @@ int main(int argc, char** argv) {
   args.addOption({"size", "Window size for --screenshot (default 1400x900).", "WxH", "1400x900"});
   args.addOption({"select-room", "With --screenshot: select this room id first.", "ID"});
   args.addOption({"select-object", "With --screenshot: select this object id first.", "ID"});
+  args.addOption({"select-sign", "With --screenshot: select this sign id first.", "ID"});
   args.addOption(
       {"visibility", "With --screenshot: show the Visibility dock's heat map of this class.", "CLASS"});
   args.addOption({"see-from", "With --screenshot: the objects and rays visible from this point.", "X,Y"});
