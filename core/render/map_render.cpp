@@ -14,9 +14,6 @@ namespace floorcue {
 
 namespace {
 
-// Signs are drawn in one dark blue, their plaque thick and their facing an arrow.
-constexpr Rgb kSignColor{0x1f, 0x3a, 0x93};
-
 constexpr const char* kNoCategory = "(no category)";
 
 // Text, legend and margins grow with the scale so that a picture reads alike at any scale.

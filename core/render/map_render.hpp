@@ -49,6 +49,8 @@ struct RenderOptions {
 // Outlines of LiDAR obstacle objects (ObjectClass::lidar_obstacle) are this many times as
 // thick as other objects' outlines; the legend marks their classes "LiDAR obstacle".
 inline constexpr int kObstacleOutline = 3;
+// Signs are drawn in one dark blue, their plaque thick and their facing an arrow.
+inline constexpr Rgb kSignColor{0x1f, 0x3a, 0x93};
 
 // Floor plan, room tints, objects and room labels, rooms and objects in id order.
 void draw_map_content(Canvas& canvas, const SemanticMap& map, const Level& level,

@@ -22,8 +22,7 @@ QPen cosmetic_pen(const QColor& color, double width_px, Qt::PenStyle style = Qt:
   return pen;
 }
 
-// core/render/map_render.cpp's sign colour (kSignColor there, which its header does not export).
-const QColor kSignBlue(0x1f, 0x3a, 0x93);
+const QColor kSignBlue(kSignColor.r, kSignColor.g, kSignColor.b);  // as floorcue render draws signs
 const QColor kSelectionBlue(20, 110, 255);
 
 double distance_to_segment(const QPointF& p, const QLineF& segment) {
