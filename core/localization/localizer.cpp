@@ -413,7 +413,7 @@ void Localizer::handle_text(const TextRecord& text) {
   const size_t moved = signs_->apply(text, particles_, rng, explained);
   if (moved == 0) return;
   stats_.text_reseeded_particles += moved;
-  estimate_ = estimate_pose(particles_, config_.estimate, pool_.get());
+  estimate_ = current_estimate();
 }
 
 void Localizer::maybe_initialize(double t_s) {

@@ -195,17 +195,21 @@ ScanRecord parse_scan(const Json& j, const LogHeader& header, const Place& at) {
   return r;
 }
 
+// The "bbox" of the object at `p`: [u_min, v_min, u_max, v_max], 4 numbers.
+std::array<double, 4> bbox_of(const Json& bbox, const std::string& p, const Place& at) {
+  if (!bbox.is_array() || bbox.size() != 4 ||
+      !std::all_of(bbox.begin(), bbox.end(), [](const Json& e) { return e.is_number(); })) {
+    at.fail(child(p, "bbox"), "field \"bbox\" must be [u_min, v_min, u_max, v_max] of 4 numbers");
+  }
+  return {bbox[0].get<double>(), bbox[1].get<double>(), bbox[2].get<double>(), bbox[3].get<double>()};
+}
+
 Detection parse_detection(const Json& v, const std::string& p, const Place& at) {
   object_at(v, p, at, "a detected object");
   Detection d;
   d.class_name = string(v, "class", p, at);
   d.confidence = number(v, "confidence", p, at);
-  const Json& bbox = required(v, "bbox", p, at);
-  if (!bbox.is_array() || bbox.size() != 4 ||
-      !std::all_of(bbox.begin(), bbox.end(), [](const Json& e) { return e.is_number(); })) {
-    at.fail(child(p, "bbox"), "field \"bbox\" must be [u_min, v_min, u_max, v_max] of 4 numbers");
-  }
-  for (size_t i = 0; i < 4; ++i) d.bbox_px[i] = bbox[i].get<double>();
+  d.bbox_px = bbox_of(required(v, "bbox", p, at), p, at);
   return d;
 }
 
@@ -233,14 +237,7 @@ TextRead parse_text_read(const Json& v, const std::string& p, const Place& at) {
   TextRead r;
   r.text = string(v, "text", p, at);
   r.confidence = number(v, "confidence", p, at);
-  if (const auto bbox = v.find("bbox"); bbox != v.end()) {
-    if (!bbox->is_array() || bbox->size() != 4 ||
-        !std::all_of(bbox->begin(), bbox->end(), [](const Json& e) { return e.is_number(); })) {
-      at.fail(child(p, "bbox"), "field \"bbox\" must be [u_min, v_min, u_max, v_max] of 4 numbers");
-    }
-    r.bbox_px = std::array<double, 4>{(*bbox)[0].get<double>(), (*bbox)[1].get<double>(), (*bbox)[2].get<double>(),
-                                      (*bbox)[3].get<double>()};
-  }
+  if (const auto bbox = v.find("bbox"); bbox != v.end()) r.bbox_px = bbox_of(*bbox, p, at);
   if (const auto bearing = v.find("bearing"); bearing != v.end()) {
     if (!bearing->is_number()) at.fail(child(p, "bearing"), "field \"bearing\" must be a number (radians)");
     r.bearing_rad = bearing->get<double>();

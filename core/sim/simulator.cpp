@@ -198,10 +198,7 @@ class DetectorSim {
     const double p = model_.detection_probability * (1.0 - 0.5 * nearest / model_.max_range_m);
     if (rng.uniform() >= p) return;
     const CameraInfo& ci = *cam.info;
-    double u_min = ci.cx_px - ci.fx_px * std::tan(hi) + rng.normal(0.0, model_.bbox_sigma_px);
-    double u_max = ci.cx_px - ci.fx_px * std::tan(lo) + rng.normal(0.0, model_.bbox_sigma_px);
-    u_min = std::clamp(u_min, 0.0, static_cast<double>(ci.width_px) - 1.0);
-    u_max = std::clamp(std::max(u_max, u_min + 1.0), 1.0, static_cast<double>(ci.width_px));
+    const auto [u_min, u_max] = noisy_columns(ci, lo, hi, model_.bbox_sigma_px, rng);
     const double v_min = std::clamp(ci.cy_px - ci.fy_px * 0.6 / nearest, 0.0, ci.cy_px);
     const double v_max =
         std::clamp(ci.cy_px + ci.fy_px * 0.4 / nearest, ci.cy_px, static_cast<double>(ci.height_px));

@@ -21,6 +21,14 @@ double snap(double v, double step) { return std::round(v / step) * step; }
 
 }  // namespace
 
+std::pair<double, double> noisy_columns(const CameraInfo& ci, double lo, double hi, double sigma_px, Rng& rng) {
+  double u_min = ci.cx_px - ci.fx_px * std::tan(hi) + rng.normal(0.0, sigma_px);
+  double u_max = ci.cx_px - ci.fx_px * std::tan(lo) + rng.normal(0.0, sigma_px);
+  u_min = std::clamp(u_min, 0.0, static_cast<double>(ci.width_px) - 1.0);
+  u_max = std::clamp(std::max(u_max, u_min + 1.0), 1.0, static_cast<double>(ci.width_px));
+  return {u_min, u_max};
+}
+
 TextReaderSim::TextReaderSim(const Level& level, const OccupancyGrid& sight, const TextReaderModel& model)
     : sight_(sight), model_(model) {
   if (!model_.enabled) return;
@@ -79,10 +87,7 @@ std::vector<TextRead> TextReaderSim::read(const CameraView& camera, const Pose2&
       lo = std::min(lo, b);
       hi = std::max(hi, b);
     }
-    double u_min = ci.cx_px - ci.fx_px * std::tan(hi) + rng.normal(0.0, model_.bbox_sigma_px);
-    double u_max = ci.cx_px - ci.fx_px * std::tan(lo) + rng.normal(0.0, model_.bbox_sigma_px);
-    u_min = std::clamp(u_min, 0.0, static_cast<double>(ci.width_px) - 1.0);
-    u_max = std::clamp(std::max(u_max, u_min + 1.0), 1.0, static_cast<double>(ci.width_px));
+    const auto [u_min, u_max] = noisy_columns(ci, lo, hi, model_.bbox_sigma_px, rng);
     // Door signs hang at about 1.5 m, some 1.2 m above the cameras; the text is 5 cm high.
     const double v_mid = ci.cy_px - ci.fy_px * 1.2 / dist;
     const double half_h = ci.fy_px * 0.025 / dist;

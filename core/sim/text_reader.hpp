@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/localization/random.hpp"
@@ -34,6 +35,12 @@ struct CameraView {
   double left_rad = 0.0;   // bearing of column 0
   double right_rad = 0.0;  // bearing of the last column
 };
+
+// The image columns [u_min, u_max] of what is seen between bearings lo <= hi (camera frame):
+// each edge with Gaussian noise of sigma_px (u_min's drawn first), clipped to the image, at
+// least one pixel wide. The object detector's boxes and the text reads' share it.
+[[nodiscard]] std::pair<double, double> noisy_columns(const CameraInfo& ci, double lo, double hi, double sigma_px,
+                                                      Rng& rng);
 
 class TextReaderSim {
  public:
