@@ -26,6 +26,7 @@ struct SimulateOptions {
   std::string map;
   std::string route;
   int random_goals = 10;
+  bool tour = false;
   double duration_s = 120.0;
   uint64_t seed = 1;
   std::string start;
@@ -81,6 +82,7 @@ int run_simulate(const SimulateOptions& o) {
   config.seed = o.seed;
   config.duration_s = o.duration_s;
   config.random_goals = o.random_goals;
+  config.tour = o.tour;
   if (!o.start.empty()) {
     std::istringstream in(o.start);
     double x = 0.0, y = 0.0;
@@ -110,6 +112,10 @@ int run_simulate(const SimulateOptions& o) {
   for (const std::string& r : s.rooms_visited) rooms += (rooms.empty() ? "" : ", ") + r;
   std::printf("rooms:      %zu visited%s%s\n", s.rooms_visited.size(), rooms.empty() ? "" : ": ",
               rooms.c_str());
+  if (o.tour) {
+    std::printf("tour:       %zu rooms reachable from the start, %.1f s to visit them all%s\n", s.tour_rooms,
+                s.tour_s, s.tour_s > o.duration_s ? " (longer than --duration: cut short)" : "");
+  }
   return kExitOk;
 }
 
@@ -124,11 +130,16 @@ void register_simulate(CLI::App& app, Runner& run) {
   sub->add_option("-o,--output", o->output, "The log to write (.jsonl, or .jsonl.gz for gzip)");
   auto* route =
       sub->add_option("--route", o->route, "Waypoints to visit in order (schemas/sim-route.schema.json)");
-  sub->add_option(
+  auto* random_route = sub->add_option(
          "--random-route", o->random_goals,
          "Visit N random places in random rooms (default 10); more are added until --duration is filled")
       ->check(CLI::NonNegativeNumber)
       ->excludes(route);
+  sub->add_flag("--tour", o->tour,
+                "Visit every room reachable from the start first, the nearest next, as the paper's sequences "
+                "traverse their floor; random places fill the rest of --duration")
+      ->excludes(route)
+      ->excludes(random_route);
   sub->add_option("--start", o->start,
                   "X,Y: where a random route starts, or the nearest place within 2 m where the robot fits "
                   "(default: random)")

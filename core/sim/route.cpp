@@ -166,6 +166,38 @@ std::optional<std::vector<Point2>> RoutePlanner::plan(const Point2& from, const 
   return path;
 }
 
+std::optional<Point2> RoutePlanner::room_point(const Room& room, const Point2& near) const {
+  const int from = cell(near);
+  if (room.region.size() < 3 || from < 0 || component_[static_cast<size_t>(from)] < 0) return std::nullopt;
+  const int want = component_[static_cast<size_t>(from)];
+  const Rect box = bounding_box(room.region);
+  const Eigen::Vector2i lo = grid_.world_to_cell({box.x_min_m, box.y_min_m});
+  const Eigen::Vector2i hi = grid_.world_to_cell({box.x_max_m, box.y_max_m});
+  // Clearance in steps of 0.1 m up to 0.5 m: beyond that a cell is not roomier, only off-centre.
+  constexpr float kRoomy = 0.5F, kStep = 0.1F;
+  std::optional<Point2> best;
+  float best_clearance = 0.0F;
+  double best_d = 0.0;
+  for (int row = std::max(0, std::min(lo.y(), hi.y())); row <= std::min(grid_.height_px() - 1, std::max(lo.y(), hi.y()));
+       ++row) {
+    for (int col = std::max(0, std::min(lo.x(), hi.x())); col <= std::min(grid_.width_px() - 1, std::max(lo.x(), hi.x()));
+         ++col) {
+      const size_t i = grid_.index(col, row);
+      if (component_[i] != want) continue;
+      const Point2 p = grid_.cell_center(col, row);
+      if (!contains(room.region, p)) continue;
+      const float c = std::floor(std::min(clearance_m_[i], kRoomy) / kStep);
+      const double d = (p - box.center()).norm();
+      if (!best || c > best_clearance || (c == best_clearance && d < best_d)) {
+        best = p;
+        best_clearance = c;
+        best_d = d;
+      }
+    }
+  }
+  return best;
+}
+
 std::optional<Point2> RoutePlanner::random_point(Rng& rng, const Level& level,
                                                  const std::optional<Point2>& near,
                                                  const std::optional<int>& avoid_room) const {

@@ -29,6 +29,10 @@ class RoutePlanner {
   [[nodiscard]] std::optional<Point2> random_point(Rng& rng, const Level& level,
                                                    const std::optional<Point2>& near,
                                                    const std::optional<int>& avoid_room) const;
+  // Where a tour visits `room`: the drivable cell inside its region, connected to `near`, that
+  // is nearest the middle of its bounding box among those with most room around them (clearance
+  // up to 0.5 m); none when no drivable cell of the room is connected to `near`.
+  [[nodiscard]] std::optional<Point2> room_point(const Room& room, const Point2& near) const;
   [[nodiscard]] const OccupancyGrid& grid() const { return grid_; }
 
  private:

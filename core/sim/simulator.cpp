@@ -113,6 +113,49 @@ void extend_random(const RoutePlanner& planner, const Level& level, Rng& rng, st
   }
 }
 
+// Appends a tour from the end of `path`: each room with a drivable cell connected to it, the
+// nearest unvisited one next (of the three nearest in a straight line, the shortest drive).
+// Returns how many rooms it visits, the one it starts in included.
+size_t extend_tour(const RoutePlanner& planner, const Level& level, std::vector<Point2>& path) {
+  std::vector<std::pair<int, Point2>> todo;  // room id, where to visit it
+  for (const Room& room : level.rooms) {
+    if (const std::optional<Point2> p = planner.room_point(room, path.back())) todo.emplace_back(room.id, *p);
+  }
+  const std::vector<int> start_rooms = level.rooms_at(path.back());
+  std::erase_if(todo, [&](const auto& r) {
+    return std::find(start_rooms.begin(), start_rooms.end(), r.first) != start_rooms.end();
+  });
+  size_t visited = start_rooms.empty() ? 0 : 1;
+  while (!todo.empty()) {
+    const Point2 from = path.back();
+    std::sort(todo.begin(), todo.end(), [&](const auto& a, const auto& b) {
+      return std::make_pair((a.second - from).norm(), a.first) < std::make_pair((b.second - from).norm(), b.first);
+    });
+    std::optional<std::vector<Point2>> best;
+    size_t best_i = 0;
+    double best_length = 0.0;
+    for (size_t i = 0; i < std::min<size_t>(3, todo.size()); ++i) {
+      std::optional<std::vector<Point2>> leg = planner.plan(from, todo[i].second);
+      if (!leg) continue;
+      double length = 0.0;
+      for (size_t k = 1; k < leg->size(); ++k) length += ((*leg)[k] - (*leg)[k - 1]).norm();
+      if (!best || length < best_length) {
+        best = std::move(leg);
+        best_i = i;
+        best_length = length;
+      }
+    }
+    if (!best) {  // the three nearest cannot be reached after all: drop them
+      todo.erase(todo.begin(), todo.begin() + static_cast<std::ptrdiff_t>(std::min<size_t>(3, todo.size())));
+      continue;
+    }
+    path.insert(path.end(), best->begin() + 1, best->end());
+    todo.erase(todo.begin() + static_cast<std::ptrdiff_t>(best_i));
+    ++visited;
+  }
+  return visited;
+}
+
 struct Person {
   Timeline track;
 };
@@ -241,6 +284,8 @@ SimulationSummary simulate(const SemanticMap& world_map, const SimulationConfig&
   Rng route_rng = Rng::for_stream(config.seed, kRouteStream);
   std::vector<Point2> path;
   double start_yaw = config.start_yaw_rad;
+  size_t tour_rooms = 0;
+  double tour_s = 0.0;
   if (!config.waypoints.empty()) {
     for (size_t i = 0; i < config.waypoints.size(); ++i) {
       if (!planner.drivable(config.waypoints[i])) {
@@ -272,8 +317,15 @@ SimulationSummary simulate(const SemanticMap& world_map, const SimulationConfig&
     }
     path.push_back(*start);
     start_yaw = route_rng.uniform(-std::numbers::pi, std::numbers::pi);
-    extend_random(planner, level, route_rng, path, config.random_goals,
-                  config.duration_s * rig.speed_mps * 1.2);
+    const double fill_m = config.duration_s * rig.speed_mps * 1.2;
+    if (config.tour) {
+      tour_rooms = extend_tour(planner, level, path);
+      tour_s = kTrajectoryDt * static_cast<double>(
+                                   follow_path(path, start_yaw, rig.speed_mps, rig.turn_rate_rad_s, kTrajectoryDt).size() - 1);
+      extend_random(planner, level, route_rng, path, 0, fill_m);
+    } else {
+      extend_random(planner, level, route_rng, path, config.random_goals, fill_m);
+    }
   }
   const Timeline truth(follow_path(path, start_yaw, rig.speed_mps, rig.turn_rate_rad_s, kTrajectoryDt),
                        kTrajectoryDt);
@@ -317,6 +369,8 @@ SimulationSummary simulate(const SemanticMap& world_map, const SimulationConfig&
   const TextReaderSim text_reader(world_map.levels[config.level], world.sight_grid, rig.text_reader);
 
   SimulationSummary summary;
+  summary.tour_rooms = tour_rooms;
+  summary.tour_s = tour_s;
   summary.closed_doors = world.closed_doors.size();
   summary.world_objects = world.objects.size();
   summary.clutter_boxes = world.clutter_boxes;

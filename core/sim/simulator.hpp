@@ -23,6 +23,9 @@ struct SimulationConfig {
   // `random_goals` random places in random rooms, from a random start.
   std::vector<Point2> waypoints;
   int random_goals = 10;
+  // A random route that is a tour first: every room reachable from the start, nearest first,
+  // as the paper's R1-R11 "traverse all the rooms" of their floor; random goals fill the rest.
+  bool tour = false;
   std::optional<Point2> start;  // a random route's start (default: random); its yaw is random
   double start_yaw_rad = 0.0;   // with waypoints; a random route starts with a random yaw
 };
@@ -39,6 +42,10 @@ struct SimulationSummary {
   size_t world_objects = 0;
   int clutter_boxes = 0;
   std::vector<std::string> rooms_visited;  // names, in order of first visit
+  // With a tour: the rooms it plans to visit, and how long it takes at the rig's speed (the
+  // tour is cut short when the duration is shorter).
+  size_t tour_rooms = 0;
+  double tour_s = 0.0;
 };
 
 // Simulates one run of the robot of `config.rig` through the world made from `world_map`

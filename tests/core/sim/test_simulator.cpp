@@ -7,6 +7,7 @@
 
 #include "core/common/error.hpp"
 #include "core/log/log_reader.hpp"
+#include "core/map/native_format.hpp"
 #include "core/sim/ray_cast.hpp"
 #include "core/sim/route.hpp"
 #include "tests/core/localization/synthetic_world.hpp"
@@ -307,6 +308,61 @@ TEST(Simulator, UnreachableOrBlockedWaypointsAreClearErrors) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("waypoint 1"), std::string::npos) << e.what();
   }
+}
+
+TEST(Simulator, ATourVisitsEveryRoomOfTheFloorNearestFirst) {
+  // The demo office: a corridor and eight offices off it, four to each side.
+  const SemanticMap map = load_semantic_map(test::source_dir() / "maps/demo-office/demo-office.floorcue.json");
+  const Level& level = map.levels[0];
+  SimulationConfig c;
+  c.world.closed_door_fraction = 0.0;
+  c.tour = true;
+  c.seed = 4;
+  c.duration_s = 400.0;
+  const Recorded rec = run(map, c);
+  ASSERT_EQ(rec.summary.tour_rooms, level.rooms.size());
+  EXPECT_EQ(rec.summary.rooms_visited.size(), level.rooms.size());
+  // Most of the time a random route of as many goals spends going back and forth; the tour
+  // takes each office once, so its time is near the sum of one visit per room.
+  EXPECT_GT(rec.summary.tour_s, 30.0);
+  EXPECT_LT(rec.summary.tour_s, c.duration_s);
+  // The first visits follow the tour: every room is entered before tour_s (plus the time to
+  // cross into it), and each room only once before the tour ends.
+  std::vector<int> order;
+  for (const LogRecord& r : rec.records) {
+    const auto* g = std::get_if<GroundTruthRecord>(&r);
+    if (g == nullptr || g->t_s > rec.summary.tour_s + 1.0) continue;
+    for (int id : level.rooms_at({g->pose.x_m, g->pose.y_m})) {
+      const Room* room = level.find_room(id);
+      if (room->category == "corridor") continue;
+      if (order.empty() || order.back() != id) order.push_back(id);
+    }
+  }
+  std::sort(order.begin(), order.end());
+  const size_t offices = static_cast<size_t>(std::count_if(
+      level.rooms.begin(), level.rooms.end(), [](const Room& r) { return r.category != "corridor"; }));
+  EXPECT_EQ(order.size(), offices) << "each office entered exactly once during the tour";
+  EXPECT_TRUE(std::adjacent_find(order.begin(), order.end()) == order.end());
+
+  // Shorter than the tour: cut short, with fewer rooms visited.
+  c.duration_s = rec.summary.tour_s / 3;
+  EXPECT_LT(run(map, c).summary.rooms_visited.size(), level.rooms.size());
+}
+
+TEST(Simulator, ATourFromBehindAClosedDoorIsTheStartRoomAlone) {
+  SemanticMap map = load_semantic_map(test::source_dir() / "maps/demo-office/demo-office.floorcue.json");
+  SimulationConfig c;
+  c.world.closed_door_fraction = 1.0;
+  c.tour = true;
+  c.duration_s = 20.0;
+  const Room& office = map.levels[0].rooms.back();
+  const Rect box = bounding_box(office.region);
+  c.start = box.center();
+  const Recorded rec = run(map, c);
+  EXPECT_EQ(rec.summary.tour_rooms, 1U);
+  EXPECT_EQ(rec.summary.tour_s, 0.0);
+  ASSERT_EQ(rec.summary.rooms_visited.size(), 1U);
+  EXPECT_EQ(rec.summary.rooms_visited.front(), office.name);
 }
 
 TEST(Simulator, AStartWhereTheRobotDoesNotFitMovesToTheNearestPlaceThatFits) {
