@@ -15,8 +15,9 @@ namespace floorcue {
 
 // Method `amcl`: nav2 AMCL's algorithm (nav2_amcl, amcl_node.cpp and pf/pf.c) with nav2's
 // defaults, the LiDAR-only baseline of the paper (Table III, 0 %). Each field is the nav2
-// parameter in its comment; max_particles is LocalizerConfig::particles (`--particles`).
+// parameter in its comment.
 struct AmclConfig {
+  size_t max_particles = 0;          // max_particles, and the initial set's; 0 = LocalizerConfig::particles
   size_t min_particles = 500;        // min_particles (the paper's Table VI tracking: 1,500)
   double pf_err = 0.05;              // pf_err: KLD-sampling's error bound
   double pf_z = 0.99;                // pf_z: used by nav2 as the normal quantile itself (amcl_kld_limit)

@@ -92,6 +92,7 @@ void read_recovery(const Json& r, RecoverySection& out) {
 
 // The amcl section's keys are nav2's parameter names, so that a nav2 configuration reads across.
 void read_amcl(const Json& a, AmclConfig& out) {
+  read_if_present(a, "max_particles", out.max_particles);
   read_if_present(a, "min_particles", out.min_particles);
   read_if_present(a, "pf_err", out.pf_err);
   read_if_present(a, "pf_z", out.pf_z);
@@ -113,7 +114,8 @@ void read_amcl(const Json& a, AmclConfig& out) {
 }
 
 Json amcl_json(const AmclConfig& a) {
-  return {{"min_particles", a.min_particles},
+  return {{"max_particles", a.max_particles},
+          {"min_particles", a.min_particles},
           {"pf_err", a.pf_err},
           {"pf_z", a.pf_z},
           {"update_min_d", a.update_min_d_m},

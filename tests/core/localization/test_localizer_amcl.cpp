@@ -82,6 +82,25 @@ TEST(LocalizerAmcl, TracksTheOfficeTourWithNav2sDefaults) {
   EXPECT_LT(s.lidar_updates, 100U);
 }
 
+TEST(LocalizerAmcl, ItsOwnMaxParticlesIsItsCountWhateverTheRunsParticles) {
+  // Table VI in one evaluation: amcl adaptive 1,500-2,500 here, the other methods at --particles.
+  const auto records = simulate_office_route({{1.0, 1.0}, {2.0, 1.0}, {2.0, 4.0}, {2.0, 1.0}, {6.0, 1.0}}, 0.0);
+  LocalizerConfig c = amcl_config(300);
+  c.amcl.min_particles = 1500;
+  c.amcl.max_particles = 2500;
+  c.initial_pose = InitialPose{{1.0, 1.0, 0.0}, {0.1, 0.1, 0.05}};
+  Localizer loc(office_world().map, 0, office_world().rig, c);
+  EXPECT_EQ(loc.particles().size(), 2500U) << "nav2 starts with max_particles";
+  amcl_replay(loc, records);
+  EXPECT_GE(loc.stats().particles_min, 1500U);
+  EXPECT_LE(loc.stats().particles_max, 2500U);
+  EXPECT_GT(loc.stats().resamplings, 0U);
+
+  c.method = Method::kMcl;  // the amcl section is amcl's alone
+  const Localizer mcl(office_world().map, 0, office_world().rig, c);
+  EXPECT_EQ(mcl.particles().size(), 300U);
+}
+
 TEST(LocalizerAmcl, SameOutputOnAnyThreadCount) {
   const auto records = simulate_office_route({{1.0, 1.0}, {2.0, 1.0}, {2.0, 4.0}}, 0.0);
   std::vector<AmclRun> runs;
