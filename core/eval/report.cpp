@@ -188,6 +188,37 @@ void markdown_methods(std::ostringstream& out, const EvaluationResult& r) {
   }
 }
 
+// Table VI: when tracking, the paper reports the error of every run, not only of the successful
+// ones (a run whose estimate drifts 0.4 m off fails Sec. IV-B's rule but still has an ATE).
+void markdown_tracking(std::ostringstream& out, const EvaluationResult& r) {
+  if (!r.track_std && !r.localizer.initial_pose) return;
+  const auto mean_ate = [&](Method m, std::optional<size_t> log) -> std::string {
+    double sum_m = 0.0, sum_rad = 0.0;
+    size_t n = 0;
+    for (const EvaluatedRun* run : select_runs(r, m, log)) {
+      if (!run->metrics.ate_m) continue;
+      sum_m += *run->metrics.ate_m;
+      sum_rad += run->metrics.ate_rad.value_or(0.0);
+      ++n;
+    }
+    if (n == 0) return "-";
+    return ate_cell(sum_m / static_cast<double>(n), sum_rad / static_cast<double>(n)) + " (" +
+           std::to_string(n) + ")";
+  };
+  out << "\n## Tracking ATE per sequence, all runs (Table VI)\n\n"
+         "The mean ATE from convergence on of every run that converged, successful or not (in brackets: "
+         "how many runs).\n\n";
+  header_row(out, "Sequence", r);
+  for (size_t l = 0; l < r.logs.size(); ++l) {
+    out << "| " << r.logs[l].name << " |";
+    for (const Method m : r.methods) out << ' ' << mean_ate(m, l) << " |";
+    out << '\n';
+  }
+  out << "| all |";
+  for (const Method m : r.methods) out << ' ' << mean_ate(m, std::nullopt) << " |";
+  out << '\n';
+}
+
 void markdown_runs(std::ostringstream& out, const EvaluationResult& r) {
   out << "\n## Runs\n\n| Log | Method | Run | Seed | Success | Convergence (s) | ATE (m) | ATE (rad) | "
          "Diverged |\n|---|---|---|---|---|---|---|---|---|\n";
@@ -228,6 +259,7 @@ std::string evaluation_markdown(const EvaluationResult& result) {
   markdown_intro(out, result);
   markdown_per_log(out, result);
   markdown_methods(out, result);
+  markdown_tracking(out, result);
   markdown_runs(out, result);
   return out.str();
 }

@@ -119,6 +119,32 @@ TEST(WriteEvaluationReport, WritesValidJsonMarkdownAndDecodablePlots) {
   EXPECT_FALSE(schema_violations(bad, "eval-report.schema.json").empty());
 }
 
+TEST(WriteEvaluationReport, TrackingAddsTableSixWithTheAteOfEveryRun) {
+  TempDir tmp;
+  const fs::path map_path = test::write_office_map(tmp.path());
+  const SemanticMap map = load_semantic_map(map_path);
+  const fs::path log = test::write_office_log(tmp / "corridor.jsonl", {{1, 1}, {4, 1}});
+  EvaluationOptions o = small_options(tmp / "report" / "runs", {Method::kMcl}, 2);
+  const EvaluationResult global = run_evaluation(map, map_path, {log}, o);
+  EXPECT_EQ(evaluation_markdown(global).find("Table VI"), std::string::npos)
+      << "global runs have no Table VI";
+
+  o.track_std = Pose2{0.05, 0.05, 0.02};
+  EvaluationResult r = run_evaluation(map, map_path, {log}, o);
+  ASSERT_EQ(r.results.size(), 2U);
+  // One run counts as failed (Sec. IV-B) but keeps its ATE: Table VI averages both.
+  r.results[1].metrics.success = false;
+  r.results[0].metrics.ate_m = 0.1;
+  r.results[0].metrics.ate_rad = 0.01;
+  r.results[1].metrics.ate_m = 0.3;
+  r.results[1].metrics.ate_rad = 0.03;
+  const std::string md = evaluation_markdown(r);
+  const size_t table = md.find("## Tracking ATE per sequence, all runs (Table VI)");
+  ASSERT_NE(table, std::string::npos) << md;
+  EXPECT_NE(md.find("| corridor | 0.200 m / 0.020 rad (2) |", table), std::string::npos) << md.substr(table);
+  EXPECT_NE(md.find("| all | 0.200 m / 0.020 rad (2) |", table), std::string::npos) << md.substr(table);
+}
+
 TEST(RunEvaluation, LogWithoutGroundTruthIsAnError) {
   TempDir tmp;
   const fs::path map_path = test::write_office_map(tmp.path());
