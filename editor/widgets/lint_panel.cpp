@@ -5,6 +5,10 @@
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
+#include <cctype>
+#include <optional>
+#include <string>
+
 #include "editor/document/lint_runner.hpp"
 #include "editor/document/map_document.hpp"
 
@@ -26,6 +30,17 @@ QColor severity_color(Severity s) {
 
 // A square around a point, for findings that only have a position.
 Rect around(double x_m, double y_m) { return {x_m - 1, y_m - 1, x_m + 1, y_m + 1}; }
+
+// The sign a finding's JSON pointer is about ("/levels/L/signs/S...": lint FC701-FC705), as its
+// index on level L.
+std::optional<size_t> sign_index(const std::string& pointer, int level) {
+  const std::string prefix = "/levels/" + std::to_string(level) + "/signs/";
+  if (!pointer.starts_with(prefix)) return std::nullopt;
+  size_t end = prefix.size();
+  while (end < pointer.size() && std::isdigit(static_cast<unsigned char>(pointer[end])) != 0) ++end;
+  if (end == prefix.size() || (end < pointer.size() && pointer[end] != '/')) return std::nullopt;
+  return std::stoul(pointer.substr(prefix.size(), end - prefix.size()));
+}
 
 }  // namespace
 
@@ -84,6 +99,14 @@ void LintPanel::activate(int row) {
   const Diagnostic& d = report_.findings[static_cast<size_t>(row)];
   if (d.level && *d.level != document_->level_index()) document_->set_level_index(*d.level);
   const Level& level = document_->level();
+  if (const std::optional<size_t> s = sign_index(d.where.pointer, document_->level_index());
+      s && *s < level.signs.size()) {
+    const Sign& sign = level.signs[*s];
+    document_->set_selected_room(-1);
+    document_->set_selected_sign(sign.id);
+    emit frameRequested(around(sign.position.x(), sign.position.y()));
+    return;
+  }
   if (d.object_id) {
     if (const Object* o = level.find_object(*d.object_id)) {
       document_->set_selected_room(-1);

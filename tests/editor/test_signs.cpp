@@ -7,14 +7,17 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
+#include <QTreeWidget>
 #include <QUndoStack>
 
 #include "core/lint/lint.hpp"
 #include "core/map/native_format.hpp"
 #include "core/signs/sign_reading.hpp"
 #include "editor/commands/sign_commands.hpp"
+#include "editor/document/lint_runner.hpp"
 #include "editor/document/map_document.hpp"
 #include "editor/view/map_scene.hpp"
+#include "editor/widgets/lint_panel.hpp"
 #include "editor/widgets/sign_panel.hpp"
 #include "editor_test_support.hpp"
 
@@ -143,6 +146,29 @@ class TestSigns : public QObject {
     QCOMPARE(doc()->undo_stack()->count(), 1);
     doc()->undo_stack()->undo();
     QCOMPARE(canonical(), before);
+  }
+
+  void clickingASignsLintFindingSelectsAndFramesTheSign() {
+    open(false);
+    doc()->set_selected_room(2);
+    // Sign 6 moved off its wall into the middle of a room: FC703.
+    doc()->undo_stack()->push(new MoveSign(doc(), doc()->level_index(), 6, {6.3, 3.0}, 0.0));
+    QVERIFY(window_->wait_for_lint(60000));
+    const Diagnostics& findings = window_->lint_runner()->report().findings;
+    int row = -1;
+    for (size_t i = 0; i < findings.size(); ++i) {
+      if (findings[i].rule == "FC703" && findings[i].message.find("sign 6 (") != std::string::npos)
+        row = static_cast<int>(i);
+    }
+    QVERIFY(row >= 0);
+    auto* list = window_->lint_panel()->findChild<QTreeWidget*>("lintList");
+    QTreeWidgetItem* item = list->topLevelItem(row);
+    list->scrollToItem(item);
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(item).center());
+    QCOMPARE(doc()->selected_sign(), 6);
+    QCOMPARE(doc()->selected_room(), -1);
+    QVERIFY(doc()->selected_objects().empty());
+    QVERIFY(view()->mapToScene(view()->viewport()->rect()).boundingRect().contains(to_scene(Point2{6.3, 3.0})));
   }
 
   void placeSignToolSnapsToTheWallAndNamesTheRoomClicked() {
