@@ -130,11 +130,12 @@ void register_simulate(CLI::App& app, Runner& run) {
   sub->add_option("-o,--output", o->output, "The log to write (.jsonl, or .jsonl.gz for gzip)");
   auto* route =
       sub->add_option("--route", o->route, "Waypoints to visit in order (schemas/sim-route.schema.json)");
-  auto* random_route = sub->add_option(
-         "--random-route", o->random_goals,
-         "Visit N random places in random rooms (default 10); more are added until --duration is filled")
-      ->check(CLI::NonNegativeNumber)
-      ->excludes(route);
+  auto* random_route =
+      sub->add_option(
+             "--random-route", o->random_goals,
+             "Visit N random places in random rooms (default 10); more are added until --duration is filled")
+          ->check(CLI::NonNegativeNumber)
+          ->excludes(route);
   sub->add_flag("--tour", o->tour,
                 "Visit every room reachable from the start first, the nearest next, as the paper's sequences "
                 "traverse their floor; random places fill the rest of --duration")

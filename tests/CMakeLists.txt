@@ -58,6 +58,12 @@ endif()
 add_test(NAME cmake.git_commit COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/git-commit-test -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_commit_test.cmake)
 
+# docs/experiments/paper-jmap/run.sh at a toy size, on the real JMap (skipped without it).
+add_test(NAME experiment.paper_jmap
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/experiments/test_paper_jmap.sh $<TARGET_FILE:floorcue>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/experiment-paper-jmap)
+set_tests_properties(experiment.paper_jmap PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+
 # Sharded evaluation on the two engines of docs/cluster/: GNU parallel and a Slurm job array.
 foreach(engine parallel slurm)
   set(name gnu_parallel)

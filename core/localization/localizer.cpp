@@ -74,7 +74,8 @@ Localizer::Localizer(const SemanticMap& map, size_t level_index, const LogHeader
       amcl_recovery_(config_.amcl.recovery_alpha_slow, config_.amcl.recovery_alpha_fast) {
   // amcl's own max_particles, when set, is its count (Table VI: adaptive 1,500-5,000 for amcl
   // beside a fixed 1,500 for the others, in one evaluation).
-  if (config_.method == Method::kAmcl && config_.amcl.max_particles > 0) config_.particles = config_.amcl.max_particles;
+  if (config_.method == Method::kAmcl && config_.amcl.max_particles > 0)
+    config_.particles = config_.amcl.max_particles;
   if (config_.particles == 0) throw Error("the filter needs at least one particle");
   if (free_cells_.empty()) throw Error("the floor plan of level \"" + level_.id + "\" has no free cell");
   if (config_.method == Method::kAmcl) {

@@ -178,10 +178,10 @@ std::optional<Point2> RoutePlanner::room_point(const Room& room, const Point2& n
   std::optional<Point2> best;
   float best_clearance = 0.0F;
   double best_d = 0.0;
-  for (int row = std::max(0, std::min(lo.y(), hi.y())); row <= std::min(grid_.height_px() - 1, std::max(lo.y(), hi.y()));
-       ++row) {
-    for (int col = std::max(0, std::min(lo.x(), hi.x())); col <= std::min(grid_.width_px() - 1, std::max(lo.x(), hi.x()));
-         ++col) {
+  for (int row = std::max(0, std::min(lo.y(), hi.y()));
+       row <= std::min(grid_.height_px() - 1, std::max(lo.y(), hi.y())); ++row) {
+    for (int col = std::max(0, std::min(lo.x(), hi.x()));
+         col <= std::min(grid_.width_px() - 1, std::max(lo.x(), hi.x())); ++col) {
       const size_t i = grid_.index(col, row);
       if (component_[i] != want) continue;
       const Point2 p = grid_.cell_center(col, row);

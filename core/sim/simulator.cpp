@@ -129,7 +129,8 @@ size_t extend_tour(const RoutePlanner& planner, const Level& level, std::vector<
   while (!todo.empty()) {
     const Point2 from = path.back();
     std::sort(todo.begin(), todo.end(), [&](const auto& a, const auto& b) {
-      return std::make_pair((a.second - from).norm(), a.first) < std::make_pair((b.second - from).norm(), b.first);
+      return std::make_pair((a.second - from).norm(), a.first) <
+             std::make_pair((b.second - from).norm(), b.first);
     });
     std::optional<std::vector<Point2>> best;
     size_t best_i = 0;
@@ -320,8 +321,10 @@ SimulationSummary simulate(const SemanticMap& world_map, const SimulationConfig&
     const double fill_m = config.duration_s * rig.speed_mps * 1.2;
     if (config.tour) {
       tour_rooms = extend_tour(planner, level, path);
-      tour_s = kTrajectoryDt * static_cast<double>(
-                                   follow_path(path, start_yaw, rig.speed_mps, rig.turn_rate_rad_s, kTrajectoryDt).size() - 1);
+      tour_s =
+          kTrajectoryDt *
+          static_cast<double>(
+              follow_path(path, start_yaw, rig.speed_mps, rig.turn_rate_rad_s, kTrajectoryDt).size() - 1);
       extend_random(planner, level, route_rng, path, 0, fill_m);
     } else {
       extend_random(planner, level, route_rng, path, config.random_goals, fill_m);

@@ -82,8 +82,11 @@ while ((running > 0)); do wait -n || exit 1; running=$((running - 1)); done
 "$floorcue" train-rooms "$out/jmap.floorcue.json" "${training[@]}" -o "$out/rooms.knn.json" >"$out/training/train-rooms.txt"
 echo "simulated ${#logs[@]} sequences and ${#training[@]} training runs in $(( $(date +%s) - start_s )) s" >&2
 
+# No random injection (paper.json), as in the paper's code and nav2's defaults: floorcue's
+# augmented-MCL recovery lets the kitchen's furniture-blocked scans throw a tracked belief away
+# (README.md beside this script, "Recovery").
 "$floorcue" evaluate "$out/jmap.floorcue.json" "${logs[@]}" --methods "${METHODS:-amcl,mcl,tmcl,hmcl,smcl,hsmcl}" --runs "$runs" \
-  --particles "$particles" --threads "$threads" --rooms "$out/rooms.knn.json" -o "$out/report"
+  --particles "$particles" --config "${CONFIG:-$here/paper.json}" --threads "$threads" --rooms "$out/rooms.knn.json" -o "$out/report"
 # Table VI: tracking from the first ground-truth pose, amcl adaptive 1,500-5,000 particles
 # (tracking.json) and the others a fixed 1,500, as the paper's.
 "$floorcue" evaluate "$out/jmap.floorcue.json" "${logs[@]}" --methods "${TRACK_METHODS:-amcl,mcl,smcl}" \

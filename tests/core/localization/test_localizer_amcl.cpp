@@ -84,7 +84,8 @@ TEST(LocalizerAmcl, TracksTheOfficeTourWithNav2sDefaults) {
 
 TEST(LocalizerAmcl, ItsOwnMaxParticlesIsItsCountWhateverTheRunsParticles) {
   // Table VI in one evaluation: amcl adaptive 1,500-2,500 here, the other methods at --particles.
-  const auto records = simulate_office_route({{1.0, 1.0}, {2.0, 1.0}, {2.0, 4.0}, {2.0, 1.0}, {6.0, 1.0}}, 0.0);
+  const auto records =
+      simulate_office_route({{1.0, 1.0}, {2.0, 1.0}, {2.0, 4.0}, {2.0, 1.0}, {6.0, 1.0}}, 0.0);
   LocalizerConfig c = amcl_config(300);
   c.amcl.min_particles = 1500;
   c.amcl.max_particles = 2500;

@@ -312,7 +312,8 @@ TEST(Simulator, UnreachableOrBlockedWaypointsAreClearErrors) {
 
 TEST(Simulator, ATourVisitsEveryRoomOfTheFloorNearestFirst) {
   // The demo office: a corridor and eight offices off it, four to each side.
-  const SemanticMap map = load_semantic_map(test::source_dir() / "maps/demo-office/demo-office.floorcue.json");
+  const SemanticMap map =
+      load_semantic_map(test::source_dir() / "maps/demo-office/demo-office.floorcue.json");
   const Level& level = map.levels[0];
   SimulationConfig c;
   c.world.closed_door_fraction = 0.0;
