@@ -413,7 +413,7 @@ void Localizer::handle_text(const TextRecord& text) {
   if (!signs_) return;
   apply_pending_motion();  // the re-seeded particles stand for the pose now
   Rng rng = Rng::for_stream(config_.seed, kTextStream, text_records_++);
-  const double explained = uses_signs(config_.method) ? -1.0 : config_.text.explained_weight;
+  const double explained = config_.text.explained_weight;
   const size_t moved = signs_->apply(text, particles_, rng, explained);
   if (moved == 0) return;
   stats_.text_reseeded_particles += moved;

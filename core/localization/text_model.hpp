@@ -42,8 +42,8 @@ struct TextConfig {
   // only weighs particles that are already near a sign (docs/localizer.md, "Text signs").
   bool reseed = true;
   // ... unless this share of the weight already lies where a matched sign can be read from:
-  // the belief explains the read, and moving particles would only blur it. tmcl always
-  // re-seeds, as the paper's code (negative = always).
+  // the belief explains the read, and moving particles would only blur it. tmcl too: the
+  // paper's code re-seeds at every new match (negative = always, as the code).
   double explained_weight = 0.5;
 };
 

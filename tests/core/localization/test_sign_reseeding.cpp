@@ -133,6 +133,39 @@ TEST(SignReseeding, TmclLocalizesASimulatedRunThatMclCannot) {
   EXPECT_GT(final_error(Method::kMcl), 2.0) << "mcl found the robot: the run no longer needs the signs";
 }
 
+// Beating the code: a belief that already explains a read keeps its particles. Tracking from
+// the true pose, tmcl re-seeds for the reads its cloud cannot explain only; the paper's rule
+// (explained_weight -1) re-seeds at every new (camera, match) pair.
+TEST(SignReseeding, TmclLeavesABeliefThatExplainsTheReadAlone) {
+  const SemanticMap map = demo();
+  sim::SimulationConfig sc;
+  sc.seed = 2;
+  sc.duration_s = 60.0;
+  std::optional<LogHeader> header;
+  std::vector<LogRecord> records;
+  (void)sim::simulate(
+      map, sc, [&](const LogHeader& h) { header = h; }, [&](const LogRecord& r) { records.push_back(r); });
+  const auto first_truth =
+      std::get_if<GroundTruthRecord>(&*std::find_if(records.begin(), records.end(), [](const LogRecord& r) {
+        return std::holds_alternative<GroundTruthRecord>(r);
+      }));
+  ASSERT_NE(first_truth, nullptr);
+  const auto reseeded = [&](double explained_weight) {
+    LocalizerConfig c;
+    c.method = Method::kTmcl;
+    c.particles = 2000;
+    c.text.explained_weight = explained_weight;
+    c.initial_pose = InitialPose{first_truth->pose, {0.1, 0.1, 0.05}};
+    Localizer loc(map, 0, *header, c);
+    for (const LogRecord& r : records) loc.process(r);
+    loc.finish();
+    return loc.stats().text_reseeded_particles;
+  };
+  const size_t paper = reseeded(-1.0);
+  ASSERT_GT(paper, 0U);
+  EXPECT_LT(reseeded(0.5), paper / 2);
+}
+
 TEST(SignReseeding, TmclOnAMapWithoutSignsSaysWhatToDo) {
   SemanticMap map = demo();
   map.levels[0].signs.clear();
