@@ -97,16 +97,24 @@ TEST(SignReseeding, MatchesAreThePaperCodesSubstringRule) {
   EXPECT_EQ(reseeder.apply(read(0, "-> Office 103", 0.0), p, rng), 200U);  // the name inside it
 }
 
+// A simulated run through the demo office, seed 2 (signs read with the default errors).
+std::pair<LogHeader, std::vector<LogRecord>> simulate_demo(const SemanticMap& map, double duration_s) {
+  sim::SimulationConfig sc;
+  sc.seed = 2;
+  sc.duration_s = duration_s;
+  std::pair<LogHeader, std::vector<LogRecord>> out;
+  (void)sim::simulate(
+      map, sc, [&](const LogHeader& h) { out.first = h; }, [&](const LogRecord& r) { out.second.push_back(r); });
+  return out;
+}
+
 // End to end: a simulated run through the demo office (signs read with the default errors).
 // tmcl finds the robot where LiDAR alone (mcl) sees eight congruent rooms.
 TEST(SignReseeding, TmclLocalizesASimulatedRunThatMclCannot) {
   const SemanticMap map = demo();
-  sim::SimulationConfig sc;
-  sc.seed = 2;
-  sc.duration_s = 90.0;
-  std::optional<LogHeader> header;
-  std::vector<LogRecord> records;
-  (void)sim::simulate(map, sc, [&](const LogHeader& h) { header = h; }, [&](const LogRecord& r) { records.push_back(r); });
+  const auto run = simulate_demo(map, 90.0);
+  const LogHeader& header = run.first;
+  const std::vector<LogRecord>& records = run.second;
   size_t reads = 0;
   for (const LogRecord& r : records) {
     if (const auto* t = std::get_if<TextRecord>(&r)) reads += t->reads.size();
@@ -117,7 +125,7 @@ TEST(SignReseeding, TmclLocalizesASimulatedRunThatMclCannot) {
     c.method = m;
     c.particles = 3000;
     c.seed = 1;
-    Localizer loc(map, 0, *header, c);
+    Localizer loc(map, 0, header, c);
     Pose2 truth;
     for (const LogRecord& r : records) {
       if (const auto* g = std::get_if<GroundTruthRecord>(&r)) truth = g->pose;
@@ -138,13 +146,9 @@ TEST(SignReseeding, TmclLocalizesASimulatedRunThatMclCannot) {
 // (explained_weight -1) re-seeds at every new (camera, match) pair.
 TEST(SignReseeding, TmclLeavesABeliefThatExplainsTheReadAlone) {
   const SemanticMap map = demo();
-  sim::SimulationConfig sc;
-  sc.seed = 2;
-  sc.duration_s = 60.0;
-  std::optional<LogHeader> header;
-  std::vector<LogRecord> records;
-  (void)sim::simulate(
-      map, sc, [&](const LogHeader& h) { header = h; }, [&](const LogRecord& r) { records.push_back(r); });
+  const auto run = simulate_demo(map, 60.0);
+  const LogHeader& header = run.first;
+  const std::vector<LogRecord>& records = run.second;
   const auto first_truth =
       std::get_if<GroundTruthRecord>(&*std::find_if(records.begin(), records.end(), [](const LogRecord& r) {
         return std::holds_alternative<GroundTruthRecord>(r);
@@ -156,7 +160,7 @@ TEST(SignReseeding, TmclLeavesABeliefThatExplainsTheReadAlone) {
     c.particles = 2000;
     c.text.explained_weight = explained_weight;
     c.initial_pose = InitialPose{first_truth->pose, {0.1, 0.1, 0.05}};
-    Localizer loc(map, 0, *header, c);
+    Localizer loc(map, 0, header, c);
     for (const LogRecord& r : records) loc.process(r);
     loc.finish();
     return loc.stats().text_reseeded_particles;
