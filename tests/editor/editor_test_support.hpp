@@ -10,11 +10,13 @@
 
 #include <QApplication>
 #include <QTemporaryDir>
+#include <QTreeWidget>
 #include <QtTest/QtTest>
 
 #include "editor/app/main_window.hpp"
 #include "editor/app/user_prompts.hpp"
 #include "editor/view/map_view.hpp"
+#include "editor/widgets/lint_panel.hpp"
 #include "editor/view/scene_coords.hpp"
 
 namespace floorcue::editor::test {
@@ -151,6 +153,14 @@ inline QByteArray describe(const Rect& r) {
 
 inline void click(MapView* view, const Point2& at, Qt::KeyboardModifiers mods = {}) {
   QTest::mouseClick(view->viewport(), Qt::LeftButton, mods, px(view, at));
+}
+
+// Clicks row `row` of the lint panel's list, as a user would.
+inline void click_lint_row(const MainWindow& window, int row) {
+  auto* list = window.lint_panel()->findChild<QTreeWidget*>("lintList");
+  QTreeWidgetItem* item = list->topLevelItem(row);
+  list->scrollToItem(item);
+  QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(item).center());
 }
 
 }  // namespace floorcue::editor::test

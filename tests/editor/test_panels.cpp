@@ -42,12 +42,6 @@ class TestPanels : public QObject {
     }
     return -1;
   }
-  void click_lint_row(int row) {
-    auto* list = window_->lint_panel()->findChild<QTreeWidget*>("lintList");
-    QTreeWidgetItem* item = list->topLevelItem(row);
-    list->scrollToItem(item);
-    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(item).center());
-  }
 
  private Q_SLOTS:
   void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
@@ -82,13 +76,13 @@ class TestPanels : public QObject {
     QVERIFY(row >= 0);
     QCOMPARE(window_->lint_panel()->finding_count(),
              static_cast<int>(window_->lint_runner()->report().findings.size()));
-    click_lint_row(row);
+    click_lint_row(*window_, row);
     QCOMPARE(doc()->selected_objects(), std::set<int>{5});
 
     // A room finding selects the room: room 2 has no name (FC302).
     const int room_row = lint_row("FC302", std::nullopt, 2);
     QVERIFY(room_row >= 0);
-    click_lint_row(room_row);
+    click_lint_row(*window_, room_row);
     QCOMPARE(doc()->selected_room(), 2);
     QVERIFY(doc()->selected_objects().empty());
 

@@ -7,7 +7,6 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
-#include <QTreeWidget>
 #include <QUndoStack>
 
 #include "core/lint/lint.hpp"
@@ -17,7 +16,6 @@
 #include "editor/document/lint_runner.hpp"
 #include "editor/document/map_document.hpp"
 #include "editor/view/map_scene.hpp"
-#include "editor/widgets/lint_panel.hpp"
 #include "editor/widgets/sign_panel.hpp"
 #include "editor_test_support.hpp"
 
@@ -161,10 +159,7 @@ class TestSigns : public QObject {
         row = static_cast<int>(i);
     }
     QVERIFY(row >= 0);
-    auto* list = window_->lint_panel()->findChild<QTreeWidget*>("lintList");
-    QTreeWidgetItem* item = list->topLevelItem(row);
-    list->scrollToItem(item);
-    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(item).center());
+    click_lint_row(*window_, row);
     QCOMPARE(doc()->selected_sign(), 6);
     QCOMPARE(doc()->selected_room(), -1);
     QVERIFY(doc()->selected_objects().empty());
